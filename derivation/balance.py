@@ -1,0 +1,186 @@
+# %% [markdown]
+# # Depth-averaged balances and their conservation form (§2.5, §4, §5)
+#
+# From the printed tangential balance (2.34) and the closures (2.33), (2.37), (2.38) we derive
+# (2.39); then show that the conservation form (4.1)–(4.3) is (2.30) and (2.39) rewritten,
+# derive the flux Jacobian and its eigenvalues, the equipotential deposit (4.4) and its closed
+# form, and the mixture flux (5.6).
+
+# %%
+import sympy as sp
+
+from derivation.algebra import vanishes
+from derivation.geometry import alpha, beta, metric_g, mu, mu_e, nu, sqrt_g
+from derivation.gravity import A1, A2, b1_printed, b2_printed, omega, omega_th_sq, omega_th_sq_def
+
+t_, depth = sp.symbols("t depth", real=True)
+eps, k, tan_delta, sigma = sp.symbols("epsilon k tan_delta sigma", real=True)  # σ = sgn(ū₂)
+G = sp.Function("G")(nu)  # any metric g(ν); β = ½ dg/dν
+B = G.diff(nu) / 2
+hf = sp.Function("h")(nu, t_)
+uf = sp.Function("u")(nu, t_)
+psif = sp.Function("psi")(nu, t_)
+b2f = sp.Function("b2")(nu)
+
+# %% [markdown]
+# ## Closures in the tangential balance
+# P₁₁(μ) = −ψ(h − μ) (2.33a) gives P₁₁(0) = −ψh and P̄₁₁ = −ψh/2; P̄₂₂ = kP̄₁₁ (2.38);
+# ū₁ is the depth average of u₁ = −(1/√g) ∂(√g ū₂)/∂ν μ (2.36), i.e. (2.37).
+
+# %%
+P11_base = (-psif * (hf - depth)).subs(depth, 0)
+P11_bar = sp.integrate(-psif * (hf - depth), (depth, 0, hf)) / hf
+assert sp.simplify(P11_bar + psif * hf / 2) == 0
+P22_bar = k * P11_bar
+u1_bar = sp.integrate(-(sp.sqrt(G) * uf).diff(nu) / sp.sqrt(G) * depth, (depth, 0, hf)) / hf
+assert sp.simplify(u1_bar + (sp.sqrt(G) * uf).diff(nu) / sp.sqrt(G) * hf / 2) == 0  # (2.37)
+
+# (2.34) as printed, LHS − RHS.
+R234 = (sp.sqrt(G) * (uf * hf).diff(t_) + (G * uf**2 * hf).diff(nu) / G - B / G * uf**2 * hf
+        - (-sigma * P11_base * tan_delta + sp.sqrt(G) * b2f * hf
+           - eps * ((G * P22_bar * hf).diff(nu) / G - B / G * (P22_bar + P11_bar) * hf
+                    + 2 * sp.sqrt(G) * omega * u1_bar * hf)))
+# (2.39) as printed, LHS − RHS.
+R239 = ((sp.sqrt(G) * uf * hf).diff(t_)
+        + (G * (uf**2 * hf - eps * k * psif * hf**2 / 2)).diff(nu) / G
+        - eps * omega * hf**2 * (sp.sqrt(G) * uf).diff(nu)
+        - (B / G * uf**2 * hf + sigma * psif * hf * tan_delta + sp.sqrt(G) * b2f * hf
+           - eps * B / G * (k + 1) * psif * hf**2 / 2))
+assert sp.expand(R234 - R239) == 0, "(2.34) with (2.33), (2.37), (2.38) is (2.39)"
+
+# Mass (2.30), LHS.
+R230 = (G * hf).diff(t_) + (sp.sqrt(G) * hf * uf).diff(nu)
+
+# %% [markdown]
+# ## Conservation form (4.1)–(4.3)
+# q₁ = gh, q₂ = gh(εgωh + √g ū₂) (4.1). The mass flux is √g h ū₂ = (q₂ − εωq₁²)/g. The claim is
+# exact, not only to O(ε): (4.2) is (2.30), and (4.3) = g·(2.39) + 2εωq₁·(2.30), so any smooth
+# solution of one system solves the other (sgn(q₂ − εωq₁²) = sgn ū₂ where h > 0).
+
+# %%
+Q1, Q2, PSI, GG, BB = sp.symbols("q1 q2 psi g beta_", real=True)
+
+
+def flux_and_source(q1, q2, g, beta_, psi, sgn):
+    F1 = (q2 - eps * omega * q1**2) / g  # (4.2)
+    F2 = (q2**2 / q1 - eps * omega * q2 * q1 - eps * k * psi * q1**2 / 2) / g  # (4.3)
+    S_friction = sgn * q1 * psi * tan_delta
+    S_curvature = beta_ / g**2 * (q2**2 - eps**2 * omega**2 * q1**4) / q1
+    S_pressure = -beta_ / g**2 * eps * (k + 1) * psi * q1**2 / 2
+    return F1, F2, S_friction, S_curvature, S_pressure
+
+
+q1f = G * hf
+q2f = G * hf * (eps * G * omega * hf + sp.sqrt(G) * uf)  # (4.1b)
+F1f, F2f, Sff, Scf, Spf = flux_and_source(q1f, q2f, G, B, psif, sigma)
+R42 = q1f.diff(t_) + F1f.diff(nu)
+R43 = q2f.diff(t_) + F2f.diff(nu) - (Sff + sp.sqrt(G) * b2f * q1f + Scf + Spf)
+assert sp.expand(R42 - R230) == 0, "(4.2) is (2.30)"
+assert sp.expand(sp.cancel(R43 - G * R239 - 2 * eps * omega * q1f * R230)) == 0, "(4.3)"
+
+# %% [markdown]
+# ## Flux Jacobian and eigenvalues
+# With ψ frozen (the paper's argument) the characteristic polynomial of ∂F/∂q gives
+# gλ = V − (3/2)εωq₁ ± ½√(ε²ω²q₁² − 4εkψq₁), V = q₂/q₁: real and distinct when ψ < 0, so the
+# system is strictly hyperbolic wherever the basal pressure is positive. ψ < 0 is sufficient,
+# not necessary: the exact condition is εω²q₁ > 4kψ (reports/errata.md).
+# The solver's local speeds use the full Jacobian, in which ψ depends on q through
+# ū₂ = (q₂ − εωq₁²)/(√g q₁).
+
+# %%
+F1, F2, *_ = flux_and_source(Q1, Q2, GG, BB, PSI, sigma)
+J_frozen = sp.Matrix([F1, F2]).jacobian([Q1, Q2])
+lam = sp.Symbol("lambda")
+charpoly = sp.expand((J_frozen - lam * sp.eye(2)).det() * GG**2)
+V = Q2 / Q1
+for sgn in (1, -1):
+    root = (V - sp.Rational(3, 2) * eps * omega * Q1
+            + sgn * sp.sqrt(eps**2 * omega**2 * Q1**2 - 4 * eps * k * PSI * Q1) / 2) / GG
+    assert sp.simplify(charpoly.subs(lam, root)) == 0
+disc_frozen = sp.expand((J_frozen.trace() ** 2 - 4 * J_frozen.det()) * GG**2)
+assert sp.expand(disc_frozen - (eps**2 * omega**2 * Q1**2 - 4 * eps * k * PSI * Q1)) == 0
+
+ALPHA, B1 = sp.symbols("alpha b1", real=True)
+u_of_q = (Q2 - eps * omega * Q1**2) / (sp.sqrt(GG) * Q1)
+psi_of_q = ALPHA * u_of_q**2 / GG + sp.sqrt(GG) * (B1 + 2 * omega * u_of_q)  # (2.33b)
+F1q, F2q, *_ = flux_and_source(Q1, Q2, GG, BB, psi_of_q, sigma)
+J_full = sp.Matrix([F1q, F2q]).jacobian([Q1, Q2])
+half_trace = sp.cancel(J_full.trace() / 2)
+discriminant = sp.cancel(half_trace**2 - J_full.det())
+# Setting the O(ε) pressure terms to zero recovers the frozen-ψ polynomial: a consistency check.
+assert sp.simplify((J_full.det() - J_frozen.det()).subs(PSI, psi_of_q).subs(k, 0)) == 0
+
+# %% [markdown]
+# ## Equipotential deposit (4.4) and its closed form
+# ū₂ = 0, δ = 0, ∂/∂t = 0 and k = 1 (a fluid) in (2.39), with ψ = √g b₁:
+
+# %%
+hs = sp.Function("h_eq")(nu)
+b1f = sp.Function("b1")(nu)
+static = R239.subs({uf: 0, tan_delta: 0, k: 1}).subs(psif, sp.sqrt(G) * b1f).subs(hf, hs).doit()
+slope = sp.solve(static, hs.diff(nu))[0]
+slope_printed = -(b2f / (eps * b1f) + B * hs / (2 * G) + hs / (2 * b1f) * b1f.diff(nu))  # (4.4)
+assert sp.simplify(slope - slope_printed) == 0, "(4.4)"
+
+# %% [markdown]
+# (4.4) is linear in h: h' + c(ν) h = −b₂/(εb₁) with c = β/(2g) + b₁'/(2b₁). Because b = −∇Φ,
+# c = A'(ν)/(2(A(ν) − ω²)), A(ν) = A₁cos²ν + A₂sin²ν, and the general solution is
+#
+#   h_eq(ν) = C / √(α(A(ν) − ω²)) + (ω_th² − ω²)/(εα(A₂ − A₁)),
+#
+# C fixed by the mass. We check both parts on the real metric and gravity.
+
+# %%
+C_eq = sp.Symbol("C", real=True)
+A2_minus_A1 = sp.Symbol("A2_minus_A1", positive=True)
+A_nu = A1 * sp.cos(nu) ** 2 + A2 * sp.sin(nu) ** 2
+homogeneous = 1 / sp.sqrt(alpha * (A_nu - omega**2))
+particular = (omega_th_sq - omega**2) / (eps * alpha * A2_minus_A1)
+h_eq = C_eq * homogeneous + particular
+coefficient = (beta / (2 * metric_g) + b1_printed.diff(nu) / (2 * b1_printed))
+log_derivative = sp.cancel(homogeneous.diff(nu) / homogeneous)
+assert vanishes((log_derivative + coefficient).subs(mu_e, mu), mu, nu)
+forcing = (coefficient * particular + b2_printed / (eps * b1_printed)).subs(
+    {omega_th_sq: omega_th_sq_def, A2_minus_A1: A2 - A1})
+assert vanishes(forcing.subs(mu_e, mu), mu, nu)
+
+# %% [markdown]
+# ## Mixture flux (5.6)
+# Inverse grading (5.5) puts the small grains in μ ≤ hΦ̄, the velocity profile is
+# u₂ = ū₂(η + 2(1 − η)μ/h), so h·\overline{u₂Φ} = ∫₀^{hΦ̄} u₂ dμ. With q₃ = ghΦ̄:
+
+# %%
+eta, Q3, hh, ub, Phi = sp.symbols("eta q3 h_ ubar Phi", positive=True)
+transport = sp.integrate(ub * (eta + 2 * (1 - eta) * depth / hh), (depth, 0, hh * Phi))
+mixture_flux = sp.sqrt(GG) * transport  # the ν-flux of (5.4)
+printed_56 = Q3 * (Q2 - eps * omega * Q1**2) / (GG * Q1) * (eta + Q3 / Q1 * (1 - eta))  # (5.6)
+on_state = {ub: u_of_q, hh: Q1 / GG, Phi: Q3 / Q1}
+assert sp.simplify(mixture_flux.subs(on_state) - printed_56) == 0, "(5.6)"
+
+# %% [markdown]
+# ## What the solver evaluates
+# Fluxes and sources take the per-cell geometry (g, √g, α, β, b₁, b₂) as inputs, computed once per
+# scene; σ is the sign of the mass flux.
+
+# %%
+SQRTG, B2 = sp.symbols("sqrt_g b2", real=True)
+F1s, F2s, Sf, Sc, Sp = flux_and_source(Q1, Q2, GG, BB, PSI, sigma)
+speeds = (half_trace - sp.sqrt(discriminant), half_trace + sp.sqrt(discriminant))
+EXPORTS = [
+    ("velocity_from_state", u_of_q, (Q1, Q2, GG, eps, omega),
+     "Depth-averaged velocity ū₂ = (q₂ − εωq₁²)/(√g q₁), from (4.1)."),
+    ("flux_mass", F1s, (Q1, Q2, GG, eps, omega), "Mass flux (q₂ − εωq₁²)/g, (4.2)."),
+    ("flux_momentum", F2s, (Q1, Q2, GG, PSI, eps, omega, k), "Momentum flux of (4.3)."),
+    ("source_friction", Sf, (Q1, PSI, tan_delta, sigma), "Coulomb basal friction σ q₁ ψ tan δ, (4.3)."),
+    ("source_gravity", SQRTG * B2 * Q1, (Q1, SQRTG, B2), "Tangential gravity √g b₂ q₁, (4.3)."),
+    ("source_curvature", Sc, (Q1, Q2, GG, BB, eps, omega),
+     "Curvature source β(q₂² − ε²ω²q₁⁴)/(g²q₁), (4.3)."),
+    ("source_pressure", Sp, (Q1, GG, BB, PSI, eps, k), "Pressure source −εβ(k+1)ψq₁²/(2g²), (4.3)."),
+    ("wave_speeds", speeds, (Q1, Q2, GG, ALPHA, B1, eps, omega, k),
+     "Eigenvalues (λ⁻, λ⁺) of the full flux Jacobian ∂F/∂q of (4.2)–(4.3), ψ = ψ(q)."),
+    ("hyperbolicity_discriminant", disc_frozen / GG**2, (Q1, GG, PSI, eps, omega, k),
+     "Discriminant of the frozen-ψ Jacobian; > 0 ⇔ strictly hyperbolic (ψ < 0 suffices)."),
+    ("equipotential_depth", h_eq, (nu, mu_e, omega, eps, C_eq, A1, A2, A2_minus_A1, omega_th_sq),
+     "Closed-form solution of the equipotential equation (4.4); C fixes the mass."),
+    ("mixture_flux", printed_56, (Q1, Q2, Q3, GG, eps, omega, eta), "Small-grain flux of (5.6)."),
+]

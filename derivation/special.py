@@ -1,0 +1,37 @@
+"""Special functions the derivation needs beyond SymPy's own, with their 50-digit mpmath twins.
+
+Each class is an undefined SymPy function: it stays symbolic in the notebooks, prints as the
+SciPy routine in generated code and evaluates with mpmath in the oracle tests.
+"""
+
+import mpmath
+import sympy as sp
+
+
+class carlson_rd(sp.Function):
+    """Carlson's symmetric integral R_D(x, y, z) = 3/2 ∫₀^∞ dt / ((t+z)^{3/2} √((t+x)(t+y)))."""
+
+    nargs = 3
+
+
+class ellipk_m1(sp.Function):
+    """K(1 − p): the complete elliptic integral of the first kind near m = 1, p = 1 − m."""
+
+    nargs = 1
+
+
+SCIPY_NAMES = {
+    "carlson_rd": "elliprd",
+    "ellipk_m1": "ellipkm1",
+    "elliptic_k": "ellipk",
+    "elliptic_e": "ellipe",
+    "hyper": "hyp2f1",
+}
+
+MPMATH_FUNCTIONS = {
+    "carlson_rd": mpmath.elliprd,
+    "ellipk_m1": lambda p: mpmath.ellipk(1 - p),
+    "elliptic_k": mpmath.ellipk,
+    "elliptic_e": mpmath.ellipe,
+    "hyper": mpmath.hyper,
+}
