@@ -44,6 +44,9 @@ class KernelPrinter(NumPyPrinter):
     def _print_sign(self, expr):
         return f"numpy.sign({self._print(expr.args[0])})"
 
+    def _print_sign_nonzero(self, expr):
+        return f"numpy.copysign(1.0, {self._print(expr.args[0])})"
+
 
 def render_function(name, exprs, args, doc, printer):
     """One generated function: CSE'd assignments, then the return value(s)."""

@@ -191,7 +191,23 @@ b2_solver = sp.sin(nu) * sp.cos(nu) * (omega_th_sq - omega**2) / sqrt_g
 assert sp.simplify(b2_solver.subs(omega_th_sq, omega_th_sq_def) - b2_printed) == 0
 b1_solver = b1_printed
 
+# %% [markdown]
+# ## Comparing bodies of one area (figures 4b, 5b, 7)
+# The paper's landscapes keep the area πa₁a₂ = πR² fixed while γ varies. The scale of ω (2.26)
+# is Ω²a/b = Ω²·2a₁/(3πρ_E G), since e/a = 1/a₁; with a₁ = R/√γ the rate measured in units of
+# the equal-area circle's √(3πρ_E G/(2R)) is ω·γ^{1/4}.
+
+# %%
+R_area, rho_G, Omega = sp.symbols("R rho_G Omega", positive=True)
+a1_of_gamma = R_area / sp.sqrt(gamma)
+omega_paper = Omega / sp.sqrt(3 * sp.pi * rho_G / (2 * a1_of_gamma))  # (2.22), (2.26) with e/a = 1/a₁
+omega_area = Omega / sp.sqrt(3 * sp.pi * rho_G / (2 * R_area))
+equal_area_factor = sp.simplify(omega_area / omega_paper)
+assert sp.simplify(equal_area_factor - gamma ** sp.Rational(1, 4)) == 0
+
 EXPORTS = [
+    ("equal_area_rate_factor", equal_area_factor, (mu_e,),
+     "ω in units of the equal-area circle's rate is ω·γ^{1/4} (figures 4b, 5b, 7)."),
     ("eccentricity", eccentricity, (mu_e,), "Eccentricity e = sech μ_E, (2.9a)."),
     ("axes_ratio", gamma, (mu_e,), "Axes ratio γ = a₂/a₁ = tanh μ_E, (2.9b)."),
     ("shape_A1", A1_expr, (mu_e,), "Gravitational shape tensor A₁ = (2γ/3) R_D(0, γ², 1), (2.5b)."),

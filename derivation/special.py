@@ -20,6 +20,12 @@ class ellipk_m1(sp.Function):
     nargs = 1
 
 
+class sign_nonzero(sp.Function):
+    """sgn(x) with sgn(0) = +1: picks the cancellation-free root of a quadratic for every x."""
+
+    nargs = 1
+
+
 SCIPY_NAMES = {
     "carlson_rd": "elliprd",
     "ellipk_m1": "ellipkm1",
@@ -34,4 +40,5 @@ MPMATH_FUNCTIONS = {
     "elliptic_k": mpmath.ellipk,
     "elliptic_e": mpmath.ellipe,
     "hyper": mpmath.hyper,
+    "sign_nonzero": lambda v: mpmath.mpf(-1) if v < 0 else mpmath.mpf(1),
 }

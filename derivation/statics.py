@@ -8,6 +8,7 @@ import sympy as sp
 from derivation.algebra import vanishes
 from derivation.geometry import alpha, metric_g, mu, mu_e, nu, sqrt_g
 from derivation.gravity import A1, A2, b1_printed, b2_printed, omega, omega_th_sq
+from derivation.special import sign_nonzero
 
 u, h, depth = sp.symbols("u h depth", real=True)  # ū₂, flow depth h, depth coordinate μ̃
 b1, b2 = sp.symbols("b1 b2", real=True)
@@ -27,7 +28,8 @@ psi_static = psi.subs(u, 0)
 # %% [markdown]
 # ## Lift-off velocities (3.11)
 # ψ is quadratic in ū; its roots are where the basal pressure vanishes. We evaluate them in the
-# cancellation-free pairing (root = q/α_E and g_E^{3/2} b₁/q with q = −(ωg^{3/2} + sgn(ω)√D)):
+# cancellation-free pairing (root = q/α_E and g_E^{3/2} b₁/q with q = −(ωg^{3/2} + sgn(ω)√D),
+# sgn(0) = +1):
 # the naive (3.11) loses all digits of u_l⁺ when |b₁| ≪ ω²g^{3/2}/α.
 
 # %%
@@ -47,7 +49,7 @@ assert all(_is_root(p) for p in printed), "(3.11)"
 # Vieta: u⁺u⁻ = g^{3/2} b₁/α, for either sign of ω.
 assert sp.expand(sp.expand(printed[0] * printed[1]).subs(root_D**2, disc)
                  - G ** sp.Rational(3, 2) * b1 / alpha) == 0
-q_big = -(omega * G ** sp.Rational(3, 2) + sp.sign(omega) * sp.sqrt(disc))
+q_big = -(omega * G ** sp.Rational(3, 2) + sign_nonzero(omega) * sp.sqrt(disc))
 lift_root_far = q_big / alpha
 lift_root_near = G ** sp.Rational(3, 2) * b1 / q_big
 

@@ -5,7 +5,15 @@
 import numpy
 from scipy import special
 
-__all__ = ["eccentricity", "axes_ratio", "shape_A1", "shape_A2", "shape_A2_minus_A1_near_circle", "shape_A2_minus_A1_near_flat", "omega_th_sq_near_circle", "omega_th_sq_near_flat", "gravity_b1", "gravity_b2"]
+__all__ = ["equal_area_rate_factor", "eccentricity", "axes_ratio", "shape_A1", "shape_A2", "shape_A2_minus_A1_near_circle", "shape_A2_minus_A1_near_flat", "omega_th_sq_near_circle", "omega_th_sq_near_flat", "gravity_b1", "gravity_b2"]
+
+
+def equal_area_rate_factor(mu_e):
+    """ω in units of the equal-area circle's rate is ω·γ^{1/4} (figures 4b, 5b, 7).
+
+    Operations: 3.
+    """
+    return numpy.tanh(mu_e)**(1/4)
 
 
 def eccentricity(mu_e):

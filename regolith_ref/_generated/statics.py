@@ -26,7 +26,7 @@ def lift_off_far(nu, mu_e, omega, b1):
     _x1 = numpy.cosh(mu_e)
     _x2 = _x0**2 + numpy.sin(nu)**2
     _x3 = _x2**(3/2)
-    return (-_x3*omega - numpy.sqrt(-_x0*_x1*_x3*b1 + _x2**3*omega**2)*numpy.sign(omega))/(_x0*_x1)
+    return (-_x3*omega - numpy.sqrt(-_x0*_x1*_x3*b1 + _x2**3*omega**2)*numpy.copysign(1.0, omega))/(_x0*_x1)
 
 
 def lift_off_near(nu, mu_e, omega, b1):
@@ -38,7 +38,7 @@ def lift_off_near(nu, mu_e, omega, b1):
     _x1 = _x0**2 + numpy.sin(nu)**2
     _x2 = _x1**(3/2)
     _x3 = _x2*b1
-    return _x3/(-_x2*omega - numpy.sqrt(-_x0*_x3*numpy.cosh(mu_e) + _x1**3*omega**2)*numpy.sign(omega))
+    return _x3/(-_x2*omega - numpy.sqrt(-_x0*_x3*numpy.cosh(mu_e) + _x1**3*omega**2)*numpy.copysign(1.0, omega))
 
 
 def earth_pressure_active(phi, delta):
