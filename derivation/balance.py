@@ -12,6 +12,7 @@ import sympy as sp
 from derivation.algebra import vanishes
 from derivation.geometry import alpha, beta, metric_g, mu, mu_e, nu, sqrt_g
 from derivation.gravity import A1, A2, b1_printed, b2_printed, omega, omega_th_sq, omega_th_sq_def
+from derivation.special import nonzero_or_one, sign_nonzero
 
 t_, depth = sp.symbols("t depth", real=True)
 eps, k, tan_delta, sigma = sp.symbols("epsilon k tan_delta sigma", real=True)  # σ = sgn(ū₂)
@@ -111,6 +112,32 @@ discriminant = sp.cancel(half_trace**2 - J_full.det())
 assert sp.simplify((J_full.det() - J_frozen.det()).subs(PSI, psi_of_q).subs(k, 0)) == 0
 
 # %% [markdown]
+# In the primitive variables (h, ū₂) the full eigenvalues are compact, and far better conditioned
+# than the q-polynomials:  λ± = ū₂/√g − εhc/2 ± ½√(εh(εhc² − 4kψ/g)),  c = ω(k+1) + αkū₂/g^{3/2}.
+# Strictly hyperbolic when εhc² > 4kψ/g, so again whenever ψ < 0.
+
+# %%
+Hh, Uu = sp.symbols("h u", real=True)
+to_primitive = {Q1: GG * Hh, Q2: GG * Hh * (eps * GG * omega * Hh + sp.sqrt(GG) * Uu)}
+psi_primitive = ALPHA * Uu**2 / GG + sp.sqrt(GG) * (B1 + 2 * omega * Uu)
+c_speed = omega * (k + 1) + ALPHA * k * Uu / GG ** sp.Rational(3, 2)
+half_trace_primitive = Uu / sp.sqrt(GG) - eps * Hh * c_speed / 2
+disc_primitive = eps * Hh * (eps * Hh * c_speed**2 - 4 * k * PSI / GG) / 4
+assert sp.simplify(half_trace.subs(to_primitive) - half_trace_primitive) == 0
+assert sp.simplify(discriminant.subs(to_primitive) - disc_primitive.subs(PSI, psi_primitive)) == 0
+
+# %% [markdown]
+# Evaluated as half-trace ± √disc, the root of smaller magnitude loses digits when εhc is large;
+# we take the larger one, q = T/2 + sgn(T/2)√disc, and the other from the determinant, det/q
+# (det = T²/4 − disc has no O(c²) term). Where q = 0 both roots vanish, and so does det.
+
+# %%
+det_primitive = (Uu**2 - eps * Hh * c_speed * Uu * sp.sqrt(GG) + eps * Hh * k * PSI) / GG
+assert sp.expand(half_trace_primitive**2 - disc_primitive - det_primitive) == 0
+root_large = half_trace_primitive + sign_nonzero(half_trace_primitive) * sp.sqrt(disc_primitive)
+root_small = det_primitive / nonzero_or_one(root_large)
+
+# %% [markdown]
 # ## Equipotential deposit (4.4) and its closed form
 # ū₂ = 0, δ = 0, ∂/∂t = 0 and k = 1 (a fluid) in (2.39), with ψ = √g b₁:
 
@@ -165,7 +192,7 @@ assert sp.simplify(mixture_flux.subs(on_state) - printed_56) == 0, "(5.6)"
 # %%
 SQRTG, B2 = sp.symbols("sqrt_g b2", real=True)
 F1s, F2s, Sf, Sc, Sp = flux_and_source(Q1, Q2, GG, BB, PSI, sigma)
-speeds = (half_trace - sp.sqrt(discriminant), half_trace + sp.sqrt(discriminant))
+speeds = (sp.Min(root_large, root_small), sp.Max(root_large, root_small))
 EXPORTS = [
     ("velocity_from_state", u_of_q, (Q1, Q2, GG, eps, omega),
      "Depth-averaged velocity ū₂ = (q₂ − εωq₁²)/(√g q₁), from (4.1)."),
@@ -176,8 +203,8 @@ EXPORTS = [
     ("source_curvature", Sc, (Q1, Q2, GG, BB, eps, omega),
      "Curvature source β(q₂² − ε²ω²q₁⁴)/(g²q₁), (4.3)."),
     ("source_pressure", Sp, (Q1, GG, BB, PSI, eps, k), "Pressure source −εβ(k+1)ψq₁²/(2g²), (4.3)."),
-    ("wave_speeds", speeds, (Q1, Q2, GG, ALPHA, B1, eps, omega, k),
-     "Eigenvalues (λ⁻, λ⁺) of the full flux Jacobian ∂F/∂q of (4.2)–(4.3), ψ = ψ(q)."),
+    ("wave_speeds", speeds, (Hh, Uu, GG, ALPHA, PSI, eps, omega, k),
+     "Eigenvalues (λ⁻, λ⁺) of the full flux Jacobian ∂F/∂q of (4.2)–(4.3) (ψ = ψ(q)), at (h, ū₂)."),
     ("hyperbolicity_discriminant", disc_frozen / GG**2, (Q1, GG, PSI, eps, omega, k),
      "Discriminant of the frozen-ψ Jacobian; > 0 ⇔ strictly hyperbolic (ψ < 0 suffices)."),
     ("equipotential_depth", h_eq, (nu, mu_e, omega, eps, C_eq, A1, A2, A2_minus_A1, omega_th_sq),

@@ -45,7 +45,23 @@ class KernelPrinter(NumPyPrinter):
         return f"numpy.sign({self._print(expr.args[0])})"
 
     def _print_sign_nonzero(self, expr):
-        return f"numpy.copysign(1.0, {self._print(expr.args[0])})"
+        return f"numpy.where({self._print(expr.args[0])} < 0, -1.0, 1.0)"
+
+    def _print_Min(self, expr):
+        return self._fold("numpy.minimum", expr.args)
+
+    def _print_Max(self, expr):
+        return self._fold("numpy.maximum", expr.args)
+
+    def _fold(self, function, args):
+        text = self._print(args[0])
+        for arg in args[1:]:
+            text = f"{function}({text}, {self._print(arg)})"
+        return text
+
+    def _print_nonzero_or_one(self, expr):
+        x = self._print(expr.args[0])
+        return f"numpy.where({x} == 0, 1.0, {x})"
 
 
 def render_function(name, exprs, args, doc, printer):

@@ -25,6 +25,20 @@ class sign_nonzero(sp.Function):
 
     nargs = 1
 
+    @classmethod
+    def eval(cls, x):
+        if x.is_extended_negative:
+            return sp.Integer(-1)
+        if x.is_extended_nonnegative:
+            return sp.Integer(1)
+        return None
+
+
+class nonzero_or_one(sp.Function):
+    """x, or 1 where x = 0: the divisor of a removable 0/0 whose numerator vanishes there too."""
+
+    nargs = 1
+
 
 SCIPY_NAMES = {
     "carlson_rd": "elliprd",
@@ -41,4 +55,5 @@ MPMATH_FUNCTIONS = {
     "elliptic_e": mpmath.ellipe,
     "hyper": mpmath.hyper,
     "sign_nonzero": lambda v: mpmath.mpf(-1) if v < 0 else mpmath.mpf(1),
+    "nonzero_or_one": lambda v: v if v != 0 else mpmath.mpf(1),
 }

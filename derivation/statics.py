@@ -57,18 +57,20 @@ lift_root_near = G ** sp.Rational(3, 2) * b1 / q_big
 # ## Earth-pressure coefficients (2.38), Savage & Hutter (1989)
 # k_act/pass = 2 sec²φ [1 ∓ √(1 − cos²φ sec²δ)] − 1, real for δ ≤ φ; k = 1 when δ = φ = 0.
 # The active root is written as 2 sec²φ · x/(1 + √(1 − x)) − 1, x = cos²φ/cos²δ, with no
-# cancellation as δ → φ.
+# cancellation as δ → φ, and 1 − x as sin(φ − δ) sin(φ + δ)/cos²δ, exact for small angles too.
 
 # %%
 phi, delta = sp.symbols("phi delta", nonnegative=True)
 xk = sp.cos(phi) ** 2 / sp.cos(delta) ** 2
 k_active_printed = 2 / sp.cos(phi) ** 2 * (1 - sp.sqrt(1 - xk)) - 1
-k_passive = 2 / sp.cos(phi) ** 2 * (1 + sp.sqrt(1 - xk)) - 1
-k_active = 2 / sp.cos(phi) ** 2 * xk / (1 + sp.sqrt(1 - xk)) - 1
-assert sp.simplify(sp.radsimp(k_active - k_active_printed)) == 0
+one_minus_x = sp.sin(phi - delta) * sp.sin(phi + delta) / sp.cos(delta) ** 2
+assert sp.simplify(sp.expand_trig(one_minus_x - (1 - xk))) == 0
+k_passive = 2 / sp.cos(phi) ** 2 * (1 + sp.sqrt(one_minus_x)) - 1
+k_active = 2 / sp.cos(phi) ** 2 * xk / (1 + sp.sqrt(one_minus_x)) - 1
+assert sp.simplify(sp.radsimp(k_active.subs(one_minus_x, 1 - xk) - k_active_printed)) == 0
 assert sp.simplify(k_active.subs({phi: 0, delta: 0}) - 1) == 0 and k_passive.subs({phi: 0, delta: 0}) == 1
 # Rankine's values when the bed is smooth (δ = 0).
-_smooth = k_active.subs(delta, 0).subs(sp.sqrt(1 - sp.cos(phi) ** 2), sp.sin(phi))  # 0 ≤ φ < π/2
+_smooth = k_active.subs(delta, 0).subs(sp.sqrt(sp.sin(phi) ** 2), sp.sin(phi))  # 0 ≤ φ < π/2
 assert sp.simplify(_smooth - (1 - sp.sin(phi)) / (1 + sp.sin(phi))) == 0
 
 # %% [markdown]

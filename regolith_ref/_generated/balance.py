@@ -63,38 +63,22 @@ def source_pressure(q1, g, beta_, psi, epsilon, k):
     return -1/2*beta_*epsilon*psi*q1**2*(k + 1)/g**2
 
 
-def wave_speeds(q1, q2, g, alpha, b1, epsilon, omega, k):
-    """Eigenvalues (λ⁻, λ⁺) of the full flux Jacobian ∂F/∂q of (4.2)–(4.3), ψ = ψ(q).
+def wave_speeds(h, u, g, alpha, psi, epsilon, omega, k):
+    """Eigenvalues (λ⁻, λ⁺) of the full flux Jacobian ∂F/∂q of (4.2)–(4.3) (ψ = ψ(q)), at (h, ū₂).
 
-    Operations: 118.
+    Operations: 43.
     """
-    _x0 = g**(-3.0)
-    _x1 = q1**(-1.0)
-    _x2 = g**2
-    _x3 = alpha*k
-    _x4 = _x3*epsilon
-    _x5 = q1*q2
-    _x6 = q1**2
-    _x7 = _x6*epsilon
-    _x8 = _x2*_x7*omega
-    _x9 = epsilon**2
-    _x10 = q1**3
-    _x11 = _x10*_x9*alpha*k*omega + 2*_x2*q2 - _x4*_x5 - _x8*k - 3*_x8
-    _x12 = g**(19/2)
-    _x13 = g**(15/2)
-    _x14 = q2**2
-    _x15 = omega**2
-    _x16 = _x10*_x12*_x15*_x9
-    _x17 = _x13*_x6
-    _x18 = k**2
-    _x19 = epsilon**3
-    _x20 = _x13*_x19*q1**4
-    _x21 = _x18*_x9
-    _x22 = alpha**2*g**(11/2)
-    _x23 = 2*omega*q2
-    _x24 = _x15*_x18
-    _x25 = (1/2)*numpy.sqrt(_x1*(-_x10*_x18*_x19*_x22*_x23 - 8*_x12*_x5*epsilon*k*omega - 4*_x13*_x14*_x4 + _x14*_x21*_x22*q1 - 6*_x15*_x20*_x3 + _x16*_x18 + 10*_x16*k + _x16 + _x17*_x21*_x23*alpha + 10*_x17*_x3*_x9*omega*q2 - 2*_x20*_x24*alpha + _x22*_x24*epsilon**4*q1**5 - 4*_x7*b1*g**10*k)/g**(23/2))
-    return ((1/2)*_x0*_x1*_x11 - _x25, (1/2)*_x0*_x1*_x11 + _x25)
+    _x0 = numpy.sqrt(g)
+    _x1 = _x0**(-1.0)
+    _x2 = alpha*k*u/g**(3/2) + omega*(k + 1)
+    _x3 = epsilon*h
+    _x4 = _x2*_x3
+    _x5 = (1/2)*_x4
+    _x6 = g**(-1.0)
+    _x7 = k*psi
+    _x8 = _x1*u - _x5 + (1/2)*numpy.sqrt(_x3*(_x2**2*_x3 - 4*_x6*_x7))*numpy.where(_x1*u - _x5 < 0, -1.0, 1.0)
+    _x9 = _x6*(-_x0*_x4*u + _x3*_x7 + u**2)/numpy.where(_x8 == 0, 1.0, _x8)
+    return (numpy.minimum(_x8, _x9), numpy.maximum(_x8, _x9))
 
 
 def hyperbolicity_discriminant(q1, g, psi, epsilon, omega, k):

@@ -26,7 +26,7 @@ def lift_off_far(nu, mu_e, omega, b1):
     _x1 = numpy.cosh(mu_e)
     _x2 = _x0**2 + numpy.sin(nu)**2
     _x3 = _x2**(3/2)
-    return (-_x3*omega - numpy.sqrt(-_x0*_x1*_x3*b1 + _x2**3*omega**2)*numpy.copysign(1.0, omega))/(_x0*_x1)
+    return (-_x3*omega - numpy.sqrt(-_x0*_x1*_x3*b1 + _x2**3*omega**2)*numpy.where(omega < 0, -1.0, 1.0))/(_x0*_x1)
 
 
 def lift_off_near(nu, mu_e, omega, b1):
@@ -38,25 +38,24 @@ def lift_off_near(nu, mu_e, omega, b1):
     _x1 = _x0**2 + numpy.sin(nu)**2
     _x2 = _x1**(3/2)
     _x3 = _x2*b1
-    return _x3/(-_x2*omega - numpy.sqrt(-_x0*_x3*numpy.cosh(mu_e) + _x1**3*omega**2)*numpy.copysign(1.0, omega))
+    return _x3/(-_x2*omega - numpy.sqrt(-_x0*_x3*numpy.cosh(mu_e) + _x1**3*omega**2)*numpy.where(omega < 0, -1.0, 1.0))
 
 
 def earth_pressure_active(phi, delta):
     """Active earth-pressure coefficient k_act, (2.38).
 
-    Operations: 13.
+    Operations: 16.
     """
     _x0 = numpy.cos(delta)**(-2.0)
-    return 2*_x0/(numpy.sqrt(-_x0*numpy.cos(phi)**2 + 1) + 1) - 1
+    return 2*_x0/(numpy.sqrt(-_x0*numpy.sin(delta - phi)*numpy.sin(delta + phi)) + 1) - 1
 
 
 def earth_pressure_passive(phi, delta):
     """Passive earth-pressure coefficient k_pass, (2.38).
 
-    Operations: 12.
+    Operations: 17.
     """
-    _x0 = numpy.cos(phi)**2
-    return -1 + 2*(numpy.sqrt(-_x0/numpy.cos(delta)**2 + 1) + 1)/_x0
+    return 2*(numpy.sqrt(-numpy.sin(delta - phi)*numpy.sin(delta + phi)/numpy.cos(delta)**2) + 1)/numpy.cos(phi)**2 - 1
 
 
 def static_bound_upper(nu, mu_e, tan_delta, A1, A2, omega_th_sq):

@@ -1,0 +1,143 @@
+"""Every generated kernel against a 50-digit mpmath evaluation of the same SymPy expression.
+
+Inputs are Hypothesis-drawn floats over each kernel's valid domain; both sides see the same
+floats. The bound is relative error ≤ 1e-12, widened only by the kernel's own condition number
+at that input (κ = Σ|xᵢ ∂f/∂xᵢ|/|f|, computed at 50 digits): where the value itself is the
+small difference of large terms, no double-precision evaluation can do better than κ·ε.
+"""
+
+import importlib
+import math
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import assume, given, strategies as st
+
+from derivation import build
+from derivation.special import MPMATH_FUNCTIONS
+from regolith_ref._generated import gravity
+
+EPS = np.finfo(float).eps
+SWITCH = math.acosh(math.sqrt(2.0))  # m = sech²μ_E = ½
+
+
+def _floats(lo, hi):
+    return st.floats(min_value=lo, max_value=hi, allow_nan=False, allow_infinity=False, allow_subnormal=False)
+
+
+def _shape(mu_value):
+    return dict(A1=float(gravity.shape_A1(mu_value)), A2=float(gravity.shape_A2(mu_value)),
+                omega_th_sq=float(gravity.omega_th_sq_near_circle(mu_value) if mu_value >= SWITCH
+                                  else gravity.omega_th_sq_near_flat(mu_value)),
+                A2_minus_A1=float(gravity.shape_A2_minus_A1_near_circle(mu_value) if mu_value >= SWITCH
+                                  else gravity.shape_A2_minus_A1_near_flat(mu_value)))
+
+
+def _signed(lo, hi):
+    """0, or a magnitude ≥ 1e-100: tinier values underflow squares and products of the
+    geometry (e.g. ω²g³, αb₁g^{3/2} in the lift-off discriminant) for no physical body."""
+    return st.one_of(st.just(0.0), _floats(1e-100, hi), _floats(lo, -1e-100))
+
+
+BASE = {
+    "nu": _floats(0.0, 2 * math.pi), "mu_e": _floats(1e-6, 50.0),
+    "omega": _signed(-3.0, 3.0),
+    "u": _floats(-3.0, 3.0), "h": _floats(0.0, 10.0), "b1": _signed(-5.0, 1.0), "tan_delta": _floats(0.0, 3.0),
+    "phi": _floats(0.0, math.radians(89.0)), "q1": _floats(1e-6, 10.0), "q2": _floats(-10.0, 10.0),
+    "q3": _floats(0.0, 1.0), "g": _floats(1e-4, 5.0), "psi": _floats(-5.0, 1.0),
+    "epsilon": _floats(1e-4, 0.1), "k": _floats(0.1, 5.0), "sigma": st.sampled_from([-1.0, 1.0]),
+    "sqrt_g": _floats(1e-2, 3.0), "b2": _floats(-3.0, 3.0), "beta_": _floats(-0.5, 0.5),
+    "alpha": _floats(1e-3, 1e3), "eta": _floats(0.0, 1.0), "C": _floats(-5.0, 5.0),
+}
+# δ = 0 makes f^± = sc·ω_th²/sc, 0/0 on the axes: Body never evaluates the bounds there.
+OVERRIDES = {"static_bound_upper": {"tan_delta": _floats(1e-8, 3.0)},
+             "static_bound_lower": {"tan_delta": _floats(1e-8, 3.0)}}
+MU_RANGE = {"near_circle": (SWITCH, 50.0), "near_flat": (1e-6, SWITCH)}
+DISCRETE = {"sigma"}
+
+
+def _exports():
+    for notebook in build.NOTEBOOKS:
+        module = importlib.import_module(f"derivation.{notebook}")
+        for name, expr, args, _ in module.EXPORTS:
+            yield pytest.param(notebook, name, expr, tuple(str(a) for a in args), id=name)
+
+
+@st.composite
+def _inputs(draw, name, args):
+    values = {}
+    lo, hi = next((r for key, r in MU_RANGE.items() if name.endswith(key)), (1e-6, 50.0))
+    if "mu_e" in args:
+        values["mu_e"] = draw(_floats(lo, hi))
+        values.update({k: v for k, v in _shape(values["mu_e"]).items() if k in args})
+    for arg in args:
+        if arg in values:
+            continue
+        if arg == "delta":
+            values[arg] = draw(_floats(0.0, values.get("phi", 0.0))) if "phi" in values else 0.0
+        elif arg == "q3":
+            values[arg] = draw(_floats(0.0, 1.0)) * values["q1"]
+        else:
+            values[arg] = draw(OVERRIDES.get(name, {}).get(arg, BASE[arg]))
+    return [values[a] for a in args]
+
+
+def _mp_function(expr, args):
+    symbols = sp.symbols(args)
+    mapping = dict(zip([str(s) for s in symbols], symbols))
+    expr = expr.subs({s: mapping[str(s)] for s in expr.free_symbols}) if not isinstance(expr, tuple) else \
+        tuple(e.subs({s: mapping[str(s)] for s in e.free_symbols}) for e in expr)
+    return sp.lambdify(symbols, expr, modules=[MPMATH_FUNCTIONS, "mpmath"])
+
+
+def _condition(f, point, index, out_index):
+    """Σ|xᵢ ∂f/∂xᵢ| at 50 digits by central differences with a relative step of 1e-20."""
+    total = mpmath.mpf(0)
+    for i, x in enumerate(point):
+        if i in index:
+            continue
+        step = mpmath.mpf("1e-20") * (abs(x) if x != 0 else 1)
+        up, down = list(point), list(point)
+        up[i] += step
+        down[i] -= step
+        fu, fd = f(*up), f(*down)
+        if out_index is not None:
+            fu, fd = fu[out_index], fd[out_index]
+        total += abs(x * (fu - fd) / (2 * step))
+    return total
+
+
+@pytest.mark.parametrize("notebook,name,expr,args", list(_exports()))
+def test_generated_kernel_matches_50_digit_mpmath(notebook, name, expr, args):
+    kernel = getattr(importlib.import_module(f"regolith_ref._generated.{notebook}"), name)
+    f = _mp_function(expr, args)
+    discrete = {i for i, a in enumerate(args) if a in DISCRETE}
+
+    @given(_inputs(name, args))
+    def check(point):
+        with mpmath.workdps(50):
+            try:
+                exact = f(*[mpmath.mpf(x) for x in point])
+            except ZeroDivisionError:  # a removable corner of the drawn box, e.g. ω = b₁ = 0
+                assume(False)
+            except TypeError:  # complex wave speeds: the state is not hyperbolic (it sheds)
+                assume(False)
+            exacts = exact if isinstance(exact, tuple) else (exact,)
+            assume(all(isinstance(e, mpmath.mpf) and mpmath.isfinite(e) for e in exacts))
+            with np.errstate(all="ignore"):
+                got = kernel(*point)
+            gots = got if isinstance(got, tuple) else (got,)
+            for j, (g_, e_) in enumerate(zip(gots, exacts)):
+                assume(abs(e_) > mpmath.mpf("1e-200"))
+                try:
+                    kappa = _condition(f, [mpmath.mpf(x) for x in point], discrete,
+                                       j if isinstance(exact, tuple) else None) / abs(e_)
+                except TypeError:  # within 1e-20 of the hyperbolicity boundary: κ is unbounded
+                    assume(False)
+                bound = max(1e-12, 64 * EPS * float(kappa))
+                rel = float(abs(mpmath.mpf(float(g_)) - e_) / abs(e_))
+                assert rel <= bound, f"{name}{tuple(point)}: rel {rel:.3g} > {bound:.3g} (κ = {float(kappa):.3g})"
+
+    check()
