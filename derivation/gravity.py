@@ -139,17 +139,23 @@ def mp_eval(expr, mu_value):
 
 
 def mp_shape_integral(mu_value, which):
-    """Quadrature of the defining integrals of A₁, A₂, A₂ − A₁ and ω_th²."""
-    with mpmath.workdps(50):
-        c, sh = mpmath.cosh(mpmath.mpf(mu_value)), mpmath.sinh(mpmath.mpf(mu_value))
-        root = lambda tt: mpmath.sqrt((c**2 + tt**2) * (sh**2 + tt**2))  # noqa: E731
-        integrand = {
-            "A1": lambda tt: 1 / ((c**2 + tt**2) * root(tt)),
-            "A2": lambda tt: 1 / ((sh**2 + tt**2) * root(tt)),
-            "A2_minus_A1": lambda tt: 1 / root(tt) ** 3,
-            "omega_th_sq": lambda tt: tt**2 / root(tt) ** 3,
+    """Quadrature of the defining integrals of A₁, A₂, A₂ − A₁ and ω_th².
+
+    With t = a₁τ the integrals depend on the shape only through γ (and m = 1 − γ² = sech²μ_E for
+    A₂ − A₁), so the quadrature is well scaled from near-flat to near-circular bodies.
+    """
+    with mpmath.workdps(60):
+        mu_mp = mpmath.mpf(mu_value)
+        gam, m = mpmath.tanh(mu_mp), mpmath.sech(mu_mp) ** 2
+        root = lambda tt: mpmath.sqrt((1 + tt**2) * (gam**2 + tt**2))  # noqa: E731
+        integrand, factor = {
+            "A1": (lambda tt: 1 / ((1 + tt**2) * root(tt)), 2 * gam),
+            "A2": (lambda tt: 1 / ((gam**2 + tt**2) * root(tt)), 2 * gam),
+            "A2_minus_A1": (lambda tt: 1 / root(tt) ** 3, 2 * gam * m),
+            "omega_th_sq": (lambda tt: tt**2 / root(tt) ** 3, 2 * gam),
         }[which]
-        return 2 * c**2 * sh * mpmath.quad(integrand, [0, sh, c, mpmath.inf])
+        points = sorted({mpmath.mpf(0), gam, mpmath.mpf(1)}) + [mpmath.inf]
+        return factor * mpmath.quad(integrand, points)
 
 
 def _close(p, q, digits=40):
