@@ -175,7 +175,11 @@ def test_lift_off_velocities_zero_the_basal_pressure(nu, omega):
     scale = abs(float(body.psi(nu, omega)))
     for u in (u_minus, u_plus):
         assert abs(float(body.psi(nu, omega, u))) <= 1e-12 * max(scale, 1.0) * (1 + u * u)
-    assert u_minus < 0.0 < u_plus and abs(u_minus) >= abs(u_plus)
+    assert u_minus < 0.0 < u_plus
+    if omega == 0.0:  # no Coriolis force: symmetric roots
+        assert abs(u_minus) == pytest.approx(abs(u_plus), rel=1e-15)
+    else:
+        assert abs(u_minus) > abs(u_plus)
 
 
 @pytest.mark.parametrize("bad", [0.0, -1.0, float("nan"), float("inf"), 1e-7, 51.0, "0.4", True])
