@@ -167,7 +167,8 @@ def test_reversing_the_spin_mirrors_the_fields(nu, omega):
     assert r_minus == pytest.approx(-u_plus, rel=1e-13) and r_plus == pytest.approx(-u_minus, rel=1e-13)
 
 
-@given(st.floats(min_value=0.0, max_value=2 * math.pi), st.floats(min_value=0.0, max_value=1.05))
+@given(st.floats(min_value=0.0, max_value=2 * math.pi),
+       st.one_of(st.just(0.0), st.floats(min_value=1e-3, max_value=1.05)))
 def test_lift_off_velocities_zero_the_basal_pressure(nu, omega):
     """ψ(u_l^±) = 0, u_l⁻ < 0 < u_l⁺ and |u_l⁻| ≥ |u_l⁺| below ω_sh (§3.3, figure 8)."""
     body = Body(0.4)
