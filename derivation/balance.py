@@ -185,13 +185,45 @@ on_state = {ub: u_of_q, hh: Q1 / GG, Phi: Q3 / Q1}
 assert sp.simplify(mixture_flux.subs(on_state) - printed_56) == 0, "(5.6)"
 
 # %% [markdown]
+# ## The solver's variables: q₁ and the relative momentum m = q₂ − εωq₁²
+# q₂ is not conserved (the system has sources), so nothing is lost by advancing m = g^{3/2} h ū₂
+# instead: its semi-discrete equation is dm/dt = dq₂/dt − 2εωq₁ dq₁/dt, and rest is m = 0 exactly,
+# with no cancellation of q₂ against εωq₁². In m and ū₂ = m/(√g q₁) the flux and curvature source
+# have no 1/q₁ left; q₂ − εωq₁² never has to be formed.
+
+# %%
+M, U, Q1dot, Q2dot, TOL = sp.symbols("m u L1 L2 q1_tol", real=True)
+SQRT = sp.Symbol("sqrt_g", positive=True)
+F1s, F2s, Sf, Sc, Sp = flux_and_source(Q1, Q2, GG, BB, PSI, sigma)
+q2_of_m = M + eps * omega * Q1**2
+u_of_m = M / (SQRT * Q1)
+flux_mass_m = M / GG
+flux_transport_m = U * q2_of_m / SQRT  # (q₂² /q₁ − εωq₂q₁)/g with ū₂ = m/(√g q₁), √g² = g
+flux_pressure_m = -eps * k * PSI * Q1**2 / (2 * GG)
+curvature_m = BB * U * (M + 2 * eps * omega * Q1**2) / SQRT**3
+on_sqrt = {GG: SQRT**2}
+assert sp.simplify((F1s - flux_mass_m).subs(Q2, q2_of_m)) == 0
+assert sp.simplify((F2s - flux_transport_m - flux_pressure_m).subs(Q2, q2_of_m).subs(U, u_of_m).subs(on_sqrt)) == 0
+assert sp.simplify((Sc - curvature_m).subs(Q2, q2_of_m).subs(U, u_of_m).subs(on_sqrt)) == 0
+momentum_tendency = Q2dot - 2 * eps * omega * Q1 * Q1dot  # d(q₂ − εωq₁²)/dt
+assert sp.simplify(sp.diff(q2f - eps * omega * q1f**2, t_)
+                   - momentum_tendency.subs({Q2dot: q2f.diff(t_), Q1dot: q1f.diff(t_), Q1: q1f})) == 0
+
+# %% [markdown]
+# Where q₁ → 0 the velocity m/(√g q₁) is desingularised as in Kurganov & Petrova (2007, (2.17)):
+# ū₂ = √2 q₁ m / (√g √(q₁⁴ + max(q₁⁴, q₁,tol⁴))), equal to m/(√g q₁) once q₁ ≥ q₁,tol.
+
+# %%
+velocity_desingularised = sp.sqrt(2) * Q1 * M / (SQRT * sp.sqrt(Q1**4 + sp.Max(Q1**4, TOL**4)))
+assert sp.simplify(velocity_desingularised.subs(TOL, 0).subs(sp.Max(Q1**4, 0), Q1**4) - u_of_m) == 0
+
+# %% [markdown]
 # ## What the solver evaluates
 # Fluxes and sources take the per-cell geometry (g, √g, α, β, b₁, b₂) as inputs, computed once per
 # scene; σ is the sign of the mass flux.
 
 # %%
-SQRTG, B2 = sp.symbols("sqrt_g b2", real=True)
-F1s, F2s, Sf, Sc, Sp = flux_and_source(Q1, Q2, GG, BB, PSI, sigma)
+SQRTG, B2 = SQRT, sp.Symbol("b2", real=True)
 speeds = (sp.Min(root_large, root_small), sp.Max(root_large, root_small))
 EXPORTS = [
     ("velocity_from_state", u_of_q, (Q1, Q2, GG, eps, omega),
@@ -210,4 +242,18 @@ EXPORTS = [
     ("equipotential_depth", h_eq, (nu, mu_e, omega, eps, C_eq, A1, A2, A2_minus_A1, omega_th_sq),
      "Closed-form solution of the equipotential equation (4.4); C fixes the mass."),
     ("mixture_flux", printed_56, (Q1, Q2, Q3, GG, eps, omega, eta), "Small-grain flux of (5.6)."),
+    ("flux_mass_m", flux_mass_m, (M, GG), "Mass flux of (4.2) in the relative momentum, m/g."),
+    ("flux_transport_m", flux_transport_m, (U, M, Q1, SQRT, eps, omega),
+     "Transport part of the momentum flux of (4.3), ū₂(m + εωq₁²)/√g."),
+    ("flux_pressure_m", flux_pressure_m, (Q1, GG, PSI, eps, k), "Pressure part of the momentum flux of (4.3)."),
+    ("source_curvature_m", curvature_m, (U, M, Q1, SQRT, BB, eps, omega),
+     "Curvature source of (4.3) in m: βū₂(m + 2εωq₁²)/g^{3/2}."),
+    ("momentum_tendency", momentum_tendency, (Q1dot, Q2dot, Q1, eps, omega),
+     "dm/dt from dq₁/dt, dq₂/dt: m = q₂ − εωq₁², (4.1)."),
+    ("q2_from_momentum", q2_of_m, (M, Q1, eps, omega), "q₂ = m + εωq₁², (4.1b)."),
+    ("velocity_from_momentum", velocity_desingularised, (Q1, M, SQRT, TOL),
+     "ū₂ = m/(√g q₁), desingularised for q₁ < q₁,tol (Kurganov & Petrova 2007)."),
+    ("momentum_from_velocity", SQRT * Q1 * U, (Q1, U, SQRT), "m = √g q₁ ū₂ = g^{3/2} h ū₂, (4.1)."),
+    ("mass_from_vertical_extent", SQRT * Hh, (Hh, SQRT), "q₁ = gh = √g H with H = √g h, (4.1a), (2.20)."),
+    ("vertical_extent", Q1 / SQRT, (Q1, SQRT), "H = √g h = q₁/√g, (2.20)."),
 ]

@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "hyperbolicity_discriminant", "equipotential_depth", "mixture_flux"]
+__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "hyperbolicity_discriminant", "equipotential_depth", "mixture_flux", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "vertical_extent"]
 
 
 def velocity_from_state(q1, q2, g, epsilon, omega):
@@ -107,3 +107,84 @@ def mixture_flux(q1, q2, q3, g, epsilon, omega, eta):
     """
     _x0 = q3/q1
     return _x0*(_x0*(1 - eta) + eta)*(-epsilon*omega*q1**2 + q2)/g
+
+
+def flux_mass_m(m, g):
+    """Mass flux of (4.2) in the relative momentum, m/g.
+
+    Operations: 1.
+    """
+    return m/g
+
+
+def flux_transport_m(u, m, q1, sqrt_g, epsilon, omega):
+    """Transport part of the momentum flux of (4.3), ū₂(m + εωq₁²)/√g.
+
+    Operations: 6.
+    """
+    return u*(epsilon*omega*q1**2 + m)/sqrt_g
+
+
+def flux_pressure_m(q1, g, psi, epsilon, k):
+    """Pressure part of the momentum flux of (4.3).
+
+    Operations: 7.
+    """
+    return -1/2*epsilon*k*psi*q1**2/g
+
+
+def source_curvature_m(u, m, q1, sqrt_g, beta_, epsilon, omega):
+    """Curvature source of (4.3) in m: βū₂(m + 2εωq₁²)/g^{3/2}.
+
+    Operations: 9.
+    """
+    return beta_*u*(2*epsilon*omega*q1**2 + m)/sqrt_g**3
+
+
+def momentum_tendency(L1, L2, q1, epsilon, omega):
+    """dm/dt from dq₁/dt, dq₂/dt: m = q₂ − εωq₁², (4.1).
+
+    Operations: 5.
+    """
+    return -2*L1*epsilon*omega*q1 + L2
+
+
+def q2_from_momentum(m, q1, epsilon, omega):
+    """q₂ = m + εωq₁², (4.1b).
+
+    Operations: 4.
+    """
+    return epsilon*omega*q1**2 + m
+
+
+def velocity_from_momentum(q1, m, sqrt_g, q1_tol):
+    """ū₂ = m/(√g q₁), desingularised for q₁ < q₁,tol (Kurganov & Petrova 2007).
+
+    Operations: 12.
+    """
+    _x0 = q1**4
+    return numpy.sqrt(2)*m*q1/(sqrt_g*numpy.sqrt(_x0 + numpy.maximum(_x0, q1_tol**4)))
+
+
+def momentum_from_velocity(q1, u, sqrt_g):
+    """m = √g q₁ ū₂ = g^{3/2} h ū₂, (4.1).
+
+    Operations: 2.
+    """
+    return q1*sqrt_g*u
+
+
+def mass_from_vertical_extent(h, sqrt_g):
+    """q₁ = gh = √g H with H = √g h, (4.1a), (2.20).
+
+    Operations: 1.
+    """
+    return h*sqrt_g
+
+
+def vertical_extent(q1, sqrt_g):
+    """H = √g h = q₁/√g, (2.20).
+
+    Operations: 1.
+    """
+    return q1/sqrt_g
