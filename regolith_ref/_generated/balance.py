@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "hyperbolicity_discriminant", "equipotential_depth", "mixture_flux", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "vertical_extent"]
+__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "mixture_flux", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "vertical_extent"]
 
 
 def velocity_from_state(q1, q2, g, epsilon, omega):
@@ -79,6 +79,24 @@ def wave_speeds(h, u, g, alpha, psi, epsilon, omega, k):
     _x8 = _x1*u - _x5 + (1/2)*numpy.sqrt(_x3*(_x2**2*_x3 - 4*_x6*_x7))*numpy.where(_x1*u - _x5 < 0, -1.0, 1.0)
     _x9 = _x6*(-_x0*_x4*u + _x3*_x7 + u**2)/numpy.where(_x8 == 0, 1.0, _x8)
     return (numpy.minimum(_x8, _x9), numpy.maximum(_x8, _x9))
+
+
+def wave_speed_bound(h, u, g, alpha, psi, epsilon, omega, k):
+    """|T/2| + √|disc| ≥ max|λ±|, finite also where ψ > 0 makes the speeds complex (KT local speed).
+
+    Operations: 28.
+    """
+    _x0 = alpha*k*u/g**(3/2) + omega*(k + 1)
+    _x1 = epsilon*h
+    return (1/2)*numpy.sqrt(abs(_x1*(_x0**2*_x1 - 4*k*psi/g))) + abs((1/2)*_x0*_x1 - u/numpy.sqrt(g))
+
+
+def basal_pressure(u, g, alpha, b1, omega):
+    """Basal normal pressure factor ψ = αū²/g + √g(b₁ + 2ωū), (2.33b), from cell geometry.
+
+    Operations: 10.
+    """
+    return alpha*u**2/g + numpy.sqrt(g)*(b1 + 2*omega*u)
 
 
 def hyperbolicity_discriminant(q1, g, psi, epsilon, omega, k):

@@ -1,0 +1,17 @@
+"""Coulomb basal friction (2.7)–(2.8) as a clamped stage source.
+
+Within an Euler sub-step of length τ the friction impulse is at most τf, f = q₁|ψ| tan δ.
+It reduces |m| and never reverses it: m ← sgn(m*) max(|m*| − τf, 0), m* the momentum after
+every other force. That is also the yield criterion (2.8): a resting cell (m = 0) whose
+driving impulse τ|R| does not exceed τf stays exactly at rest. The mask of clamped cells is
+returned so that the Runge–Kutta combination does not average a stopped cell with its moving
+past (which would only halve its momentum each step and never stop it).
+"""
+
+import numpy as np
+
+
+def clamp(m_star, impulse):
+    """(m after friction, mask of cells that friction brought to rest)."""
+    stopped = np.abs(m_star) <= impulse
+    return np.where(stopped, 0.0, m_star - np.sign(m_star) * impulse), stopped

@@ -1,0 +1,79 @@
+"""The periodic ν grid and everything about a batch of scenes that does not change in time.
+
+Cell centres ν_j = (j + ½)Δν, faces ν_{j+½} = (j + 1)Δν, Δν = 2π/N. Like PyClaw's ``aux``
+array, the metric and gravity at centres and faces are evaluated once per scene; arrays carry a
+leading batch axis (B, N), per-scene constants are (B, 1). Physics switches enter here, as zero
+coefficients, so the time loop never branches on them.
+"""
+
+from dataclasses import dataclass
+import math
+
+import numpy as np
+
+from regolith_ref._generated import geometry, statics
+from regolith_ref.body import Body
+
+
+@dataclass(frozen=True)
+class Grid:
+    cells: int
+    dnu: float
+    nu: np.ndarray
+    nu_face: np.ndarray
+    g: np.ndarray
+    sqrt_g: np.ndarray
+    beta: np.ndarray
+    b1: np.ndarray
+    b2: np.ndarray
+    g_face: np.ndarray
+    sqrt_g_face: np.ndarray
+    b1_face: np.ndarray
+    alpha: np.ndarray  # curvature coefficient in ψ and the speeds (0 with curvature off)
+    epsilon: np.ndarray
+    omega: np.ndarray  # Coriolis rate in ψ, the fluxes and the speeds (0 with coriolis off)
+    tan_delta: np.ndarray
+    k_active: np.ndarray  # 0 with pressure off
+    k_passive: np.ndarray
+    curvature: np.ndarray  # 1.0 or 0.0: the β sources
+    shedding: np.ndarray  # bool (B, 1)
+
+
+def build_grid(scenes):
+    """The grid of a batch of scenes that share ``cells``."""
+    cells = scenes[0].cells
+    if any(s.cells != cells for s in scenes):
+        raise ValueError("a batch must share numerics.cells")
+    dnu = 2.0 * math.pi / cells
+    nu = (np.arange(cells) + 0.5) * dnu
+    nu_face = (np.arange(cells) + 1.0) * dnu
+    bodies = [Body(s.mu_e) for s in scenes]
+
+    def rows(function):
+        return np.stack([function(body, scene) for body, scene in zip(bodies, scenes)])
+
+    def column(function):
+        return np.array([[float(function(body, scene))] for body, scene in zip(bodies, scenes)])
+
+    k_active = column(lambda b, s: statics.earth_pressure_active(math.radians(s.phi_deg), math.radians(s.delta_deg))
+                      if s.pressure else 0.0)
+    k_passive = column(lambda b, s: statics.earth_pressure_passive(math.radians(s.phi_deg), math.radians(s.delta_deg))
+                       if s.pressure else 0.0)
+    return Grid(
+        cells=cells, dnu=dnu, nu=nu, nu_face=nu_face,
+        g=rows(lambda b, s: geometry.metric_g(nu, b.mu_e)),
+        sqrt_g=rows(lambda b, s: geometry.sqrt_g(nu, b.mu_e)),
+        beta=rows(lambda b, s: geometry.beta(nu) * np.ones_like(nu)),
+        b1=rows(lambda b, s: b.b1(nu, s.omega)),
+        b2=rows(lambda b, s: b.b2(nu, s.omega)),
+        g_face=rows(lambda b, s: geometry.metric_g(nu_face, b.mu_e)),
+        sqrt_g_face=rows(lambda b, s: geometry.sqrt_g(nu_face, b.mu_e)),
+        b1_face=rows(lambda b, s: b.b1(nu_face, s.omega)),
+        alpha=column(lambda b, s: b.alpha if s.curvature else 0.0),
+        epsilon=column(lambda b, s: s.epsilon),
+        omega=column(lambda b, s: s.omega if s.coriolis else 0.0),
+        tan_delta=column(lambda b, s: math.tan(math.radians(s.delta_deg))),
+        k_active=k_active, k_passive=k_passive,
+        curvature=column(lambda b, s: 1.0 if s.curvature else 0.0),
+        shedding=np.array([[s.shedding] for s in scenes]),
+    )

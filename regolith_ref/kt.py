@@ -1,0 +1,114 @@
+"""The Kurganov–Tadmor (2000) semi-discrete central scheme for (4.2)–(4.3).
+
+For cell averages q_j = (q₁, q₂)_j the scheme is KT (2000, (4.2)–(4.5)):
+
+    dq_j/dt = −(H_{j+½} − H_{j−½})/Δν + S(q_j),
+    H_{j+½} = ½[F(q⁺_{j+½}) + F(q⁻_{j+½})] − ½ a_{j+½} (q⁺_{j+½} − q⁻_{j+½}),
+
+with q^∓ the limited piecewise-linear reconstructions from the left/right cell and a_{j+½} the
+largest spectral radius of ∂F/∂q at q^± (generated bound |T/2| + √|disc|, real or complex
+speeds). The flux depends on ν through g, b₁: it is evaluated with the face geometry.
+
+The state is carried as (q₁, m) with m = q₂ − εωq₁² (derivation/balance.py): dm/dt follows from
+dq₁/dt and dq₂/dt by the chain rule, and rest is m = 0 exactly. At a face beside a resting cell
+(m = 0) there is no numerical diffusion: a moving neighbour's flux enters it upwind, and nothing
+leaves it, so a static deposit neither erodes nor leaks films; it loses mass only once it yields. Friction is not in this operator: it is
+returned as its bound f = q₁|ψ| tan δ for the clamp in ``friction``.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from regolith_ref._generated import balance
+
+
+@dataclass(frozen=True)
+class Tendencies:
+    L1: np.ndarray  # dq₁/dt
+    R: np.ndarray  # dm/dt without friction
+    friction: np.ndarray  # the most friction can take from |dm/dt|
+    speed: np.ndarray  # (B, 1) max local speed a over the faces
+    u: np.ndarray  # cell velocity ū₂
+    psi: np.ndarray  # cell ψ
+
+
+def _minmod3(a, b, c):
+    same = (np.sign(a) == np.sign(b)) & (np.sign(b) == np.sign(c))
+    smallest = np.minimum(np.minimum(np.abs(a), np.abs(b)), np.abs(c))
+    return np.where(same, np.sign(a) * smallest, 0.0)
+
+
+def slopes(q, limiter, theta):
+    """Δν × the slope of q in each cell: generalised minmod(θ) (KT 2000, (2.10)) or central."""
+    back = q - np.roll(q, 1, axis=-1)
+    ahead = np.roll(q, -1, axis=-1) - q
+    if limiter == "none":
+        return 0.5 * (back + ahead)
+    return _minmod3(theta * back, 0.5 * (back + ahead), theta * ahead)
+
+
+def _earth_pressure(grid, du):
+    """k_act where the flow stretches (∂ū/∂ν ≥ 0), k_pass where it is compressed (2.38)."""
+    return np.where(du >= 0.0, grid.k_active, grid.k_passive)
+
+
+def tendencies(q1, m, grid, numerics, q1_tol, source=None):
+    """The semi-discrete right-hand sides at (q₁, m); ``source`` = (s₁, s₂) added to (4.2)–(4.3)."""
+    limiter, theta = numerics
+    eps, omega = grid.epsilon, grid.omega
+    u = balance.velocity_from_momentum(q1, m, grid.sqrt_g, q1_tol)
+    rest = m == 0.0
+    rest_face = rest & np.roll(rest, -1, axis=-1)
+
+    d1, dm = slopes(q1, limiter, theta), slopes(m, limiter, theta)
+    q1_l = np.maximum(q1 + 0.5 * d1, 0.0)
+    q1_r = np.maximum(np.roll(q1 - 0.5 * d1, -1, axis=-1), 0.0)
+    m_l = np.where(rest_face, 0.0, m + 0.5 * dm)
+    m_r = np.where(rest_face, 0.0, np.roll(m - 0.5 * dm, -1, axis=-1))
+    k_face = _earth_pressure(grid, np.roll(u, -1, axis=-1) - u)
+
+    def face_state(q1_s, m_s):  # -> mass flux, momentum flux, its pressure part, q₂, speed
+        u_s = balance.velocity_from_momentum(q1_s, m_s, grid.sqrt_g_face, q1_tol)
+        m_s = balance.momentum_from_velocity(q1_s, u_s, grid.sqrt_g_face)
+        psi_s = balance.basal_pressure(u_s, grid.g_face, grid.alpha, grid.b1_face, omega)
+        f1 = balance.flux_mass_m(m_s, grid.g_face)
+        pressure = balance.flux_pressure_m(q1_s, grid.g_face, psi_s, eps, k_face)
+        f2 = balance.flux_transport_m(u_s, m_s, q1_s, grid.sqrt_g_face, eps, omega) + pressure
+        speed = balance.wave_speed_bound(q1_s / grid.g_face, u_s, grid.g_face, grid.alpha, psi_s, eps, omega, k_face)
+        return f1, f2, pressure, balance.q2_from_momentum(m_s, q1_s, eps, omega), speed
+
+    f1_l, f2_l, p_l, q2_l, a_l = face_state(q1_l, m_l)
+    f1_r, f2_r, p_r, q2_r, a_r = face_state(q1_r, m_r)
+    a = np.maximum(a_l, a_r)
+    H1 = 0.5 * (f1_l + f1_r) - 0.5 * a * (q1_r - q1_l)
+    H2 = 0.5 * (f2_l + f2_r) - 0.5 * a * (q2_r - q2_l)
+    # A resting cell gives no mass through a face, neither by transport nor by the scheme's
+    # diffusion: between two resting cells the face is closed; between a resting and a moving
+    # cell it carries the moving side's own flux if that flows into the resting cell (upwind),
+    # else nothing. A deposit thus loses mass only once it yields (m ≠ 0). Across a closed face
+    # each cell feels its own side's pressure, so a dry cell beside a deposit is not pushed.
+    rest_r = np.roll(rest, -1, axis=-1)
+    into_l = rest & ~rest_r & (f1_r < 0.0)  # the moving right cell flows into the resting left one
+    into_r = rest_r & ~rest & (f1_l > 0.0)
+    closed = (rest | rest_r) & ~into_l & ~into_r
+    H1 = np.where(closed, 0.0, np.where(into_l, f1_r, np.where(into_r, f1_l, H1)))
+    H2 = np.where(into_l, f2_r, np.where(into_r, f2_l, H2))
+    H2_out = np.where(closed, p_l, H2)  # the flux cell j sees at its right face
+    H2_in = np.where(closed, p_r, H2)  # the flux cell j + 1 sees at its left face
+    # Δt still respects the closed faces' speeds: a resting layer may yield within the step.
+    speed = np.max(a, axis=-1, keepdims=True)
+
+    psi = balance.basal_pressure(u, grid.g, grid.alpha, grid.b1, omega)
+    k_cell = _earth_pressure(grid, np.roll(u, -1, axis=-1) - np.roll(u, 1, axis=-1))
+    S = balance.source_gravity(q1, grid.sqrt_g, grid.b2) + grid.curvature * (
+        balance.source_curvature_m(u, m, q1, grid.sqrt_g, grid.beta, eps, omega)
+        + balance.source_pressure(q1, grid.g, grid.beta, psi, eps, k_cell))
+    L1 = -(H1 - np.roll(H1, 1, axis=-1)) / grid.dnu
+    L2 = -(H2_out - np.roll(H2_in, 1, axis=-1)) / grid.dnu + S
+    if source is not None:
+        L1 = L1 + source[0]
+        L2 = L2 + source[1]
+    R = balance.momentum_tendency(L1, L2, q1, eps, omega)
+    friction = balance.source_friction(q1, np.minimum(psi, 0.0), grid.tan_delta, -1.0)
+    return Tendencies(L1=L1, R=R, friction=friction, speed=speed, u=u, psi=psi)

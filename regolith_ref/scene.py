@@ -1,0 +1,191 @@
+"""A scene: one body, one rotation rate, one regolith, one initial layer, one set of numerics.
+
+Immutable and validated on construction; ``Scene.from_toml``/``Scene.from_dict`` read the
+scene-file contract (tables ``body, rotation, regolith, initial, numerics, physics, output``).
+Every error names the key and its allowed range, as ``SceneError``.
+"""
+
+from dataclasses import dataclass, field, fields, replace
+import math
+import tomllib
+
+from regolith_ref.body import MU_E_MAX, MU_E_MIN
+
+LIMITERS = ("minmod", "none")
+INTEGRATORS = ("ssp-rk2", "ssp-rk3")
+
+
+class SceneError(ValueError):
+    """A scene that breaks the contract: the message names the key and the allowed range."""
+
+
+@dataclass(frozen=True)
+class Initial:
+    """The initial layer: ``uniform`` (H constant) or a Gaussian ``dune`` in H on a base layer."""
+
+    kind: str = "uniform"
+    H: float = 1.0
+    nu0: float = math.pi
+    amplitude: float = 3.0
+    width: float = 0.15
+    base: float = 0.05
+
+
+@dataclass(frozen=True)
+class Scene:
+    """All a run needs; the defaults are the paper's body and regolith (§4.1)."""
+
+    mu_e: float = 0.4
+    omega: float = 0.34
+    delta_deg: float = 4.0
+    phi_deg: float | None = None
+    epsilon: float = 0.004
+    initial: Initial = field(default_factory=Initial)
+    cells: int = 256
+    t_end: float = 10.0
+    cfl: float = 0.4
+    limiter: str = "minmod"
+    theta: float = 1.0
+    integrator: str = "ssp-rk2"
+    coriolis: bool = True
+    curvature: bool = True
+    pressure: bool = True
+    shedding: bool = True
+    output_times: tuple = ()
+
+    def __post_init__(self):
+        _validate(self)
+        if self.phi_deg is None:
+            object.__setattr__(self, "phi_deg", float(self.delta_deg))
+        object.__setattr__(self, "output_times", tuple(float(t) for t in self.output_times))
+
+    @property
+    def times(self):
+        """Snapshot times: the requested ones and t_end, ascending."""
+        return tuple(sorted(set(self.output_times) | {float(self.t_end)}))
+
+    def replace(self, **changes):
+        """A validated copy with some fields changed."""
+        return replace(self, **changes)
+
+    @classmethod
+    def from_toml(cls, path):
+        try:
+            with open(path, "rb") as stream:
+                mapping = tomllib.load(stream)
+        except OSError as error:
+            raise SceneError(f"scene file {str(path)!r} cannot be read: {error.strerror}") from None
+        except tomllib.TOMLDecodeError as error:
+            raise SceneError(f"scene file {str(path)!r} is not valid TOML: {error}") from None
+        return cls.from_dict(mapping)
+
+    @classmethod
+    def from_dict(cls, mapping):
+        """The scene of a mapping with the TOML tables; unknown tables or keys are errors."""
+        if not isinstance(mapping, dict):
+            raise SceneError("a scene is a table of tables (body, rotation, regolith, ...)")
+        unknown = set(mapping) - set(_TABLES)
+        if unknown:
+            raise SceneError(f"unknown table {sorted(unknown)[0]!r}: allowed tables are {', '.join(_TABLES)}")
+        for table in ("body", "rotation", "regolith", "initial", "numerics"):
+            if table not in mapping:
+                raise SceneError(f"table [{table}] is required")
+        values = {}
+        for table, keys in _TABLES.items():
+            entries = mapping.get(table, {})
+            if not isinstance(entries, dict):
+                raise SceneError(f"[{table}] must be a table")
+            unknown = set(entries) - set(keys)
+            if unknown:
+                raise SceneError(f"unknown key {table}.{sorted(unknown)[0]}: allowed keys are {', '.join(keys)}")
+            if table == "initial":
+                values["initial"] = _initial(entries)
+                continue
+            for key, name in keys.items():
+                if key in entries:
+                    values[name] = entries[key]
+        return cls(**values)
+
+
+_TABLES = {
+    "body": {"mu_e": "mu_e"},
+    "rotation": {"omega": "omega"},
+    "regolith": {"delta_deg": "delta_deg", "phi_deg": "phi_deg", "epsilon": "epsilon"},
+    "initial": {"kind": "kind", "H": "H", "nu0": "nu0", "amplitude": "amplitude", "width": "width",
+                "base": "base"},
+    "numerics": {"cells": "cells", "t_end": "t_end", "cfl": "cfl", "limiter": "limiter", "theta": "theta",
+                 "integrator": "integrator"},
+    "physics": {"coriolis": "coriolis", "curvature": "curvature", "pressure": "pressure",
+                "shedding": "shedding"},
+    "output": {"times": "output_times"},
+}
+_KEY = {name: f"{table}.{key}" for table, keys in _TABLES.items() for key, name in keys.items()}
+
+
+def _initial(entries):
+    kind = entries.get("kind", "uniform")
+    if kind not in ("uniform", "dune"):
+        raise SceneError(f"initial.kind must be \"uniform\" or \"dune\" (got {kind!r})")
+    allowed = {"uniform": {"kind", "H"}, "dune": {"kind", "nu0", "amplitude", "width", "base"}}[kind]
+    extra = set(entries) - allowed
+    if extra:
+        raise SceneError(f"initial.{sorted(extra)[0]} does not apply to kind = {kind!r}: "
+                         f"allowed keys are {', '.join(sorted(allowed))}")
+    return Initial(**entries)
+
+
+def _number(key, value, lo, hi, *, lo_open=False, hi_open=False):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise SceneError(f"{key} must be a finite number {_range(lo, hi, lo_open, hi_open)} (got {value!r})")
+    if (value < lo or (lo_open and value == lo)) or (value > hi or (hi_open and value == hi)):
+        raise SceneError(f"{key} must be {_range(lo, hi, lo_open, hi_open)} (got {value!r})")
+
+
+def _range(lo, hi, lo_open, hi_open):
+    return f"in {'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
+
+
+def _validate(scene):
+    key = _KEY.get
+    _number(key("mu_e"), scene.mu_e, MU_E_MIN, MU_E_MAX)
+    _number(key("omega"), scene.omega, -math.inf, math.inf)
+    _number(key("delta_deg"), scene.delta_deg, 0.0, 90.0, hi_open=True)
+    if scene.phi_deg is not None:
+        _number(key("phi_deg"), scene.phi_deg, scene.delta_deg, 90.0, hi_open=True)
+    _number(key("epsilon"), scene.epsilon, 0.0, 0.1, lo_open=True)
+    init = scene.initial
+    if not isinstance(init, Initial):
+        raise SceneError("initial must be an Initial")
+    if init.kind == "uniform":
+        _number("initial.H", init.H, 0.0, math.inf, lo_open=True)
+    elif init.kind == "dune":
+        _number("initial.nu0", init.nu0, -math.inf, math.inf)
+        _number("initial.amplitude", init.amplitude, 0.0, math.inf)
+        _number("initial.width", init.width, 0.0, math.pi, lo_open=True)
+        _number("initial.base", init.base, 0.0, math.inf)
+        if init.amplitude + init.base <= 0.0:
+            raise SceneError("initial.amplitude + initial.base must be > 0 (the layer would be empty)")
+    else:
+        raise SceneError(f"initial.kind must be \"uniform\" or \"dune\" (got {init.kind!r})")
+    if isinstance(scene.cells, bool) or not isinstance(scene.cells, int) or not 8 <= scene.cells <= 2**20:
+        raise SceneError(f"numerics.cells must be an integer in [8, {2**20}] (got {scene.cells!r})")
+    _number(key("t_end"), scene.t_end, 0.0, 1e7, lo_open=True)
+    _number(key("cfl"), scene.cfl, 0.0, 0.5, lo_open=True)
+    if scene.limiter not in LIMITERS:
+        raise SceneError(f"numerics.limiter must be one of {', '.join(LIMITERS)} (got {scene.limiter!r})")
+    _number(key("theta"), scene.theta, 1.0, 2.0)
+    if scene.integrator not in INTEGRATORS:
+        raise SceneError(f"numerics.integrator must be one of {', '.join(INTEGRATORS)} (got {scene.integrator!r})")
+    for name in ("coriolis", "curvature", "pressure", "shedding"):
+        if not isinstance(getattr(scene, name), bool):
+            raise SceneError(f"{key(name)} must be true or false (got {getattr(scene, name)!r})")
+    times = scene.output_times
+    if not isinstance(times, (list, tuple)):
+        raise SceneError(f"output.times must be a list of times in [0, t_end] (got {times!r})")
+    for t in times:
+        _number("output.times", t, 0.0, scene.t_end)
+    if list(times) != sorted(set(times)):
+        raise SceneError("output.times must be strictly increasing")
+
+
+SCENE_FIELDS = tuple(f.name for f in fields(Scene))

@@ -1,0 +1,223 @@
+"""Advance scenes to t_end or to rest: ``solve(scene)`` or ``solve([scene, ...])``.
+
+A batch is one array with a leading scene axis; each scene has its own Δt, output times and
+stopping, and its rows never mix with the others', so a batched result equals the same scene
+run alone. One step (for every active scene):
+
+1. Δt = cfl·Δν/a from the local speeds, cut to land exactly on the next output time;
+2. SSP Runge–Kutta stages (``timestepping``) of the KT operator (``kt``), each stage's Euler
+   sub-step followed by the friction clamp (``friction``); a cell stopped in a stage is at rest
+   after it. A step whose later stages' speeds break τa ≤ Δν/2 is rejected and redone;
+3. cells thinner than the dry tolerance lose their momentum; cells with ψ ≥ 0 shed (``shedding``).
+
+A scene stops early when every cell rests (m = 0) and every cell's driving force is within its
+friction bound: the state is then a fixed point of the scheme, so nothing changes afterwards.
+"""
+
+import math
+
+import numpy as np
+
+from regolith_ref._generated import balance
+from regolith_ref.friction import clamp
+from regolith_ref.grid import build_grid
+from regolith_ref.initial import initial_state as make_initial_state
+from regolith_ref.kt import tendencies
+from regolith_ref.result import Result
+from regolith_ref.scene import Scene
+from regolith_ref.shedding import Ledger, shed
+from regolith_ref.timestepping import POSITIVITY_CFL, SSP
+
+# Dry tolerance q₁,tol as a fraction of the mean initial q₁: thinner cells are dry, carry no
+# momentum, and their velocity is desingularised (Kurganov & Petrova 2007). A layer 1e-6 of the
+# mean is far below what a deposit plot resolves, and stops films of it creeping forever.
+DRY_FRACTION = 1e-6
+
+
+def solve(scene, source=None, initial_state=None):
+    """Run one scene (→ Result) or a list of scenes sharing ``cells`` (→ list of Results).
+
+    ``source(nu, t) -> (s1, s2)`` adds arrays to the right-hand sides of the q₁ and q₂
+    equations; ``initial_state = (h, u)`` (or a list of them for a batch) replaces ``[initial]``.
+    """
+    single = isinstance(scene, Scene)
+    scenes = [scene] if single else list(scene)
+    if not scenes:
+        return []
+    numerics = {(s.limiter, s.theta, s.integrator) for s in scenes}
+    if len(numerics) != 1:
+        raise ValueError("a batch must share numerics.limiter, theta and integrator")
+    states = [initial_state] if single else (initial_state or [None] * len(scenes))
+    results = _Run(scenes, source, states).run()
+    return results[0] if single else results
+
+
+class _Run:
+    def __init__(self, scenes, source, states):
+        self.scenes = scenes
+        self.grid = build_grid(scenes)
+        self.source = source
+        limiter, theta, integrator = scenes[0].limiter, scenes[0].theta, scenes[0].integrator
+        self.numerics = (limiter, theta)
+        self.weights = SSP[integrator]
+        q1, m = zip(*(make_initial_state(s, self.grid, b, st) for b, s in enumerate(scenes) for st in [states[b]]))
+        self.q1, self.m = np.stack(q1), np.stack(m)
+        self.mass_initial = self.q1.sum(axis=-1) * self.grid.dnu
+        self.q1_tol = DRY_FRACTION * np.maximum(self.q1.mean(axis=-1, keepdims=True), 1e-300)
+        B = len(scenes)
+        self.t = np.zeros(B)
+        self.cfl = np.array([s.cfl for s in scenes])
+        self.times = [s.times for s in scenes]
+        self.next_out = np.zeros(B, int)
+        self.snapshots = [[] for _ in scenes]
+        self.ledgers = [Ledger() for _ in scenes]
+        self.active = np.ones(B, bool)
+        self.stopped = np.zeros(B, bool)
+        self.t_final = np.zeros(B)
+        self.steps = np.zeros(B, int)
+        self.rejected = np.zeros(B, int)
+
+    def _tendencies(self, q1, m, t):
+        source = None
+        if self.source is not None:
+            s1, s2 = zip(*(self.source(self.grid.nu, float(tb)) for tb in t))
+            source = (np.asarray(s1, float).reshape(q1.shape), np.asarray(s2, float).reshape(q1.shape))
+        return tendencies(q1, m, self.grid, self.numerics, self.q1_tol, source)
+
+    def run(self):
+        u, psi = self._cell_pressure()
+        shed(self.q1, self.m, psi, u, self.grid.shedding, self.ledgers, self.t, self.grid.nu, self.grid.dnu)
+        self._record()
+        while self.active.any():
+            tend = self._tendencies(self.q1, self.m, self.t)
+            at_rest = self._at_rest(tend)
+            self._finish(self.active & at_rest, stopped=True)
+            if not self.active.any():
+                break
+            tau = self._step_size(tend)
+            self._step(tend, tau)
+            self._record()
+        return [self._result(b) for b in range(len(self.scenes))]
+
+    def _at_rest(self, tend):
+        """Every cell at rest and held by friction: a fixed point of the scheme."""
+        held = (np.abs(tend.R) <= tend.friction) | (self.q1 < self.q1_tol)  # dry cells cannot move
+        return np.all((self.m == 0.0) & (tend.L1 == 0.0) & held, axis=-1)
+
+    def _step_size(self, tend):
+        speed = tend.speed[:, 0]
+        with np.errstate(divide="ignore"):
+            tau = np.where(speed > 0.0, self.cfl * self.grid.dnu / speed, np.inf)
+        target = np.array([self.times[b][min(self.next_out[b], len(self.times[b]) - 1)]
+                           for b in range(len(self.scenes))])
+        return np.minimum(tau, target - self.t)
+
+    def _step(self, tend, tau):
+        """One SSP-RK step of every active scene, redone with a smaller τ where a stage breaks the CFL bound."""
+        active = self.active
+        while True:
+            q1, m, stage_speed = self._stages(tend, tau)
+            limit = POSITIVITY_CFL * self.grid.dnu
+            broken = active & (tau * stage_speed > limit * (1 + 1e-12))
+            if not broken.any():
+                break
+            self.rejected += broken
+            tau = np.where(broken, self.cfl * self.grid.dnu / stage_speed, tau)
+        live = active[:, None]
+        self.q1 = np.where(live, q1, self.q1)
+        self.m = np.where(live, m, self.m)
+        reached = active & (tau >= self._target() - self.t)
+        self.t = np.where(active, np.where(reached, self._target(), self.t + tau), self.t)
+        self.steps += active
+        u, psi = self._cell_pressure()
+        shed(self.q1, self.m, psi, u, self.grid.shedding & live, self.ledgers, self.t, self.grid.nu, self.grid.dnu)
+
+    def _cell_pressure(self):
+        grid = self.grid
+        u = balance.velocity_from_momentum(self.q1, self.m, grid.sqrt_g, self.q1_tol)
+        return u, balance.basal_pressure(u, grid.g, grid.alpha, grid.b1, grid.omega)
+
+    def _target(self):
+        return np.array([self.times[b][min(self.next_out[b], len(self.times[b]) - 1)]
+                         for b in range(len(self.scenes))])
+
+    def _stages(self, tend, tau):
+        tau_col = tau[:, None]
+        q1_0, m_0 = self.q1, self.m
+        q1, m = q1_0, m_0
+        stage_speed = np.zeros(len(self.scenes))
+        for i, a in enumerate(self.weights):
+            if i > 0:
+                tend = self._tendencies(q1, m, self.t + tau * _stage_time(self.weights, i))
+                stage_speed = np.maximum(stage_speed, tend.speed[:, 0])
+            q1_euler = q1 + tau_col * tend.L1
+            m_euler, stopped = clamp(m + tau_col * tend.R, tau_col * tend.friction)
+            q1 = a * q1_0 + (1.0 - a) * q1_euler
+            m = self._desingularise(q1, np.where(stopped, 0.0, a * m_0 + (1.0 - a) * m_euler))
+        return q1, m, stage_speed
+
+    def _desingularise(self, q1, m):
+        """Dry cells (q₁ < q₁,tol) carry no momentum: numerical fluxes cannot hand a near-empty
+        cell a velocity, and a film thinner than the tolerance does not creep."""
+        return np.where(q1 < self.q1_tol, 0.0, m)
+
+    def _record(self):
+        """Store the snapshots whose time has been reached; finish scenes that reached t_end."""
+        for b in np.nonzero(self.active)[0]:
+            times = self.times[b]
+            while self.next_out[b] < len(times) and self.t[b] >= times[self.next_out[b]]:
+                self.snapshots[b].append((times[self.next_out[b]], self.q1[b].copy(), self.m[b].copy()))
+                self.next_out[b] += 1
+            if self.next_out[b] == len(times):
+                self.active[b] = False
+                self.t_final[b] = self.t[b]
+        ended = ~self.active & ~self.stopped & (self.t_final == self.t) & (self.steps >= 0)
+        if ended.any():
+            tend = self._tendencies(self.q1, self.m, self.t)
+            self.stopped |= ended & self._at_rest(tend)
+
+    def _finish(self, mask, stopped):
+        for b in np.nonzero(mask)[0]:
+            self.active[b] = False
+            self.stopped[b] = stopped
+            self.t_final[b] = self.t[b]
+            for time in self.times[b][self.next_out[b]:]:
+                self.snapshots[b].append((time, self.q1[b].copy(), self.m[b].copy()))
+            self.next_out[b] = len(self.times[b])
+
+    def _result(self, b):
+        grid, scene = self.grid, self.scenes[b]
+        t = np.array([s[0] for s in self.snapshots[b]])
+        q1 = np.stack([s[1] for s in self.snapshots[b]])
+        m = np.stack([s[2] for s in self.snapshots[b]])
+        g, sqrt_g = grid.g[b], grid.sqrt_g[b]
+        eps, omega = grid.epsilon[b, 0], grid.omega[b, 0]
+        u = balance.velocity_from_momentum(q1, m, sqrt_g, self.q1_tol[b, 0])
+        h = q1 / g
+        H = balance.vertical_extent(q1, sqrt_g)
+        ledger = self.ledgers[b]
+        mass_final = float(q1[-1].sum() * grid.dnu)
+        mass_initial = float(self.mass_initial[b])
+        moving = float(q1[-1][m[-1] != 0.0].sum() * grid.dnu)
+        j = int(np.argmax(H[-1]))
+        summary = {
+            "mass_initial": mass_initial, "mass_final": mass_final, "mass_shed": ledger.total(),
+            "shed_fraction": ledger.total() / mass_initial if mass_initial > 0 else 0.0,
+            "t_final": float(self.t_final[b]), "stopped": bool(self.stopped[b]),
+            "moving_fraction": moving / mass_final if mass_final > 0 else 0.0,
+            "steps": int(self.steps[b]), "H_max": float(H[-1, j]), "nu_H_max": float(grid.nu[j]),
+            "mass_shed_prograde": ledger.total(+1), "mass_shed_retrograde": ledger.total(-1),
+            "rejected_steps": int(self.rejected[b]),
+            "stop_reason": "rest" if self.stopped[b] and self.t_final[b] < scene.t_end else "t_end",
+        }
+        return Result(scene=scene, nu=grid.nu.copy(), t=t, h=h, u=u, H=H, q1=q1,
+                      q2=balance.q2_from_momentum(m, q1, eps, omega), summary=summary, shed=ledger.arrays())
+
+
+def _stage_time(weights, i):
+    """Time offset, in units of τ, of the state that stage i differentiates (the output of
+    stage i − 1): c = 1 after the first Euler step, then c ← (1 − a_j)(c + 1)."""
+    c = 1.0
+    for a in weights[1:i]:
+        c = (1.0 - a) * (c + 1.0)
+    return c
