@@ -5,10 +5,16 @@ Layout (derivation → generated code → model → numerics → run/results →
 - ``derivation/`` (top level): SymPy notebooks; ``python -m derivation.build`` writes
   ``regolith_ref/_generated/``, the only place model formulas live in this package.
 - ``regolith_ref.body``: the body analysis of §3 (thresholds, static band, regimes, lift-off).
-- ``regolith_ref.cli``: the ``regolith`` command.
+- ``regolith_ref.scene``: the immutable, validated scene (the TOML contract).
+- ``regolith_ref.grid`` → ``kt`` (Kurganov–Tadmor operator) → ``friction``, ``shedding``,
+  ``timestepping`` → ``solver.solve`` → ``result``; ``equipotential`` for (4.4).
+- ``regolith_ref.cli`` and ``regolith_ref.plots``: the ``regolith`` command and figures.
 """
 
 from regolith_ref.body import REGIMES, Body, StaticBand
+from regolith_ref.equipotential import equipotential
+from regolith_ref.scene import Initial, Scene, SceneError
+from regolith_ref.solver import solve
 
-__all__ = ["Body", "StaticBand", "REGIMES"]
+__all__ = ["Body", "StaticBand", "REGIMES", "Scene", "Initial", "SceneError", "solve", "equipotential"]
 __version__ = "0.1.0"

@@ -6,7 +6,10 @@ Bad input exits with status 2 and one line on stderr naming the flag and its all
 import argparse
 import json
 import math
+import pathlib
 import sys
+
+import numpy as np
 
 from regolith_ref.body import MU_E_MAX, MU_E_MIN, Body
 
@@ -39,6 +42,15 @@ def _parser():
     analyze.add_argument("--omega", help="non-dimensional rotation rate ω, either sign")
     analyze.add_argument("--nu", help="surface angle ν in radians (needs --omega)")
     analyze.add_argument("--json", action="store_true", help="one JSON object on stdout")
+    run = commands.add_parser("run", help="evolve a scene (§4) and write result.npz, summary.json, deposit.png")
+    run.add_argument("scene", help="scene TOML file")
+    run.add_argument("--out", required=True, help="output folder")
+    run.add_argument("--json", action="store_true", help="also print the summary as JSON")
+    run.add_argument("--force", action="store_true", help="overwrite an existing output folder")
+    equi = commands.add_parser("equipotential", help="the equal-area equipotential deposit (4.4) of a scene")
+    equi.add_argument("scene", help="scene TOML file")
+    equi.add_argument("--out", required=True, help="output folder")
+    equi.add_argument("--force", action="store_true", help="overwrite an existing output folder")
     return parser
 
 
@@ -97,9 +109,78 @@ def _table(out):
     return "\n".join(rows)
 
 
+def _scene_and_folder(args):
+    from regolith_ref.scene import Scene, SceneError
+
+    try:
+        scene = Scene.from_toml(args.scene)
+    except SceneError as error:
+        raise UsageError(str(error)) from None
+    out = pathlib.Path(args.out)
+    if out.exists() and not args.force:
+        raise UsageError(f"--out {str(out)!r} exists; pass --force to overwrite it")
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out {str(out)!r} is not a folder")
+    return scene, out
+
+
+def _progress_bar():
+    if not sys.stderr.isatty():
+        return None
+    shown = [-1]
+
+    def show(fraction):
+        percent = int(100 * fraction)
+        if percent != shown[0]:
+            shown[0] = percent
+            bar = "#" * (percent // 4)
+            print(f"\r[{bar:<25}] {percent:3d}%", end="" if percent < 100 else "\n", file=sys.stderr, flush=True)
+
+    return show
+
+
+def run(args):
+    from regolith_ref.plots import deposit_figure
+    from regolith_ref.result import save, write_folder
+    from regolith_ref.solver import solve
+
+    scene, out = _scene_and_folder(args)
+    result = solve(scene, progress=_progress_bar())
+
+    def fill(folder):
+        save(result, folder)
+        deposit_figure(result, folder / "deposit.png")
+
+    write_folder(out, fill)
+    if args.json:
+        print(json.dumps(result.summary, allow_nan=False))
+    return 0
+
+
+def run_equipotential(args):
+    from regolith_ref.equipotential import equipotential
+    from regolith_ref.result import write_folder
+
+    scene, out = _scene_and_folder(args)
+    try:
+        deposit = equipotential(scene)
+    except ValueError as error:
+        raise UsageError(str(error)) from None
+
+    def fill(folder):
+        np.savez(folder / "equipotential.npz", nu=deposit.nu, H=deposit.H, h=deposit.h)
+
+    write_folder(out, fill)
+    return 0
+
+
 def main(argv=None):
     try:
         args = _parser().parse_args(argv)
+        if args.command == "run":
+            return run(args)
+        if args.command == "equipotential":
+            return run_equipotential(args)
         out = analyze(args)
     except UsageError as error:
         print(f"regolith: error: {error}", file=sys.stderr)

@@ -4,6 +4,7 @@ from dataclasses import dataclass, field
 import json
 import os
 import pathlib
+import shutil
 import tempfile
 
 import numpy as np
@@ -58,3 +59,19 @@ def save(result, directory):
 
     _atomic_write(directory / "result.npz", npz)
     _atomic_write(directory / "summary.json", summary)
+
+
+def write_folder(directory, fill):
+    """All-or-nothing output: ``fill(tmp)`` writes into a fresh sibling folder, which then
+    replaces ``directory`` (the caller has checked that overwriting is allowed)."""
+    directory = pathlib.Path(directory)
+    directory.parent.mkdir(parents=True, exist_ok=True)
+    tmp = pathlib.Path(tempfile.mkdtemp(dir=directory.parent, prefix=f".{directory.name}."))
+    try:
+        fill(tmp)
+        if directory.exists():
+            shutil.rmtree(directory)
+        os.replace(tmp, directory)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise

@@ -34,11 +34,12 @@ from regolith_ref.timestepping import POSITIVITY_CFL, SSP
 DRY_FRACTION = 1e-6
 
 
-def solve(scene, source=None, initial_state=None):
+def solve(scene, source=None, initial_state=None, progress=None):
     """Run one scene (→ Result) or a list of scenes sharing ``cells`` (→ list of Results).
 
     ``source(nu, t) -> (s1, s2)`` adds arrays to the right-hand sides of the q₁ and q₂
-    equations; ``initial_state = (h, u)`` (or a list of them for a batch) replaces ``[initial]``.
+    equations; ``initial_state = (h, u)`` (or a list of them for a batch) replaces ``[initial]``;
+    ``progress(fraction)`` is called as the run advances.
     """
     single = isinstance(scene, Scene)
     scenes = [scene] if single else list(scene)
@@ -48,13 +49,14 @@ def solve(scene, source=None, initial_state=None):
     if len(numerics) != 1:
         raise ValueError("a batch must share numerics.limiter, theta and integrator")
     states = [initial_state] if single else (initial_state or [None] * len(scenes))
-    results = _Run(scenes, source, states).run()
+    results = _Run(scenes, source, states, progress).run()
     return results[0] if single else results
 
 
 class _Run:
-    def __init__(self, scenes, source, states):
+    def __init__(self, scenes, source, states, progress=None):
         self.scenes = scenes
+        self.progress = progress
         self.grid = build_grid(scenes)
         self.source = source
         limiter, theta, integrator = scenes[0].limiter, scenes[0].theta, scenes[0].integrator
@@ -97,6 +99,9 @@ class _Run:
             tau = self._step_size(tend)
             self._step(tend, tau)
             self._record()
+            if self.progress is not None:
+                ends = np.array([s.t_end for s in self.scenes])
+                self.progress(float(np.min(np.where(self.active, self.t / ends, 1.0))))
         return [self._result(b) for b in range(len(self.scenes))]
 
     def _at_rest(self, tend):

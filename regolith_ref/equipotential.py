@@ -1,0 +1,56 @@
+"""The equal-area equipotential deposit (4.4): the rest state of a frictionless fluid layer.
+
+The closed form of (4.4) (derivation/balance.py) is h(ν) = C/√(α(A(ν) − ω²)) + (ω_th² − ω²)/(εα(A₂ − A₁));
+the layer is dry where that is negative, and C is fixed so the deposit holds the scene's initial
+mass Σ g h Δν.
+"""
+
+from dataclasses import dataclass
+import math
+
+import numpy as np
+from scipy.optimize import brentq
+
+from regolith_ref._generated import balance, geometry
+from regolith_ref.body import Body
+from regolith_ref.initial import vertical_extent
+
+
+@dataclass(frozen=True)
+class Equipotential:
+    nu: np.ndarray
+    h: np.ndarray
+    H: np.ndarray
+    C: float
+    mass: float
+
+
+def equipotential(scene, mass=None):
+    """The equipotential deposit of ``scene``'s body, ω and ε holding ``mass`` (default: the
+    scene's initial mass) on the scene's grid."""
+    body = Body(scene.mu_e)
+    if abs(scene.omega) >= body.omega_sh:
+        raise ValueError(f"rotation.omega must satisfy |omega| < omega_sh = {body.omega_sh:.6g}: "
+                         "above it no equipotential keeps the layer on the body")
+    dnu = 2 * math.pi / scene.cells
+    nu = (np.arange(scene.cells) + 0.5) * dnu
+    g, sqrt_g = geometry.metric_g(nu, scene.mu_e), geometry.sqrt_g(nu, scene.mu_e)
+    if mass is None:
+        mass = float(np.sum(balance.mass_from_vertical_extent(vertical_extent(scene, nu), sqrt_g)) * dnu)
+
+    def depth(C):
+        h = balance.equipotential_depth(nu, scene.mu_e, scene.omega, scene.epsilon, C, body.A1, body.A2,
+                                        body.A2_minus_A1, body.omega_th_sq)
+        return np.maximum(h, 0.0)
+
+    def excess(C):
+        return float(np.sum(g * depth(C)) * dnu) - mass
+
+    lo, hi = -1.0, 1.0
+    while excess(lo) > 0:
+        lo *= 2.0
+    while excess(hi) < 0:
+        hi *= 2.0
+    C = brentq(excess, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
+    h = depth(C)
+    return Equipotential(nu=nu, h=h, H=balance.vertical_extent(g * h, sqrt_g), C=C, mass=mass)
