@@ -36,6 +36,7 @@ class Grid:
     k_active: np.ndarray  # 0 with pressure off
     k_passive: np.ndarray
     curvature: np.ndarray  # 1.0 or 0.0: the β sources
+    pressure: np.ndarray  # 1.0 or 0.0: the O(ε) pressure source (P̄₁₁ + P̄₂₂)
     shedding: np.ndarray  # bool (B, 1)
 
 
@@ -75,5 +76,6 @@ def build_grid(scenes):
         tan_delta=column(lambda b, s: math.tan(math.radians(s.delta_deg))),
         k_active=k_active, k_passive=k_passive,
         curvature=column(lambda b, s: 1.0 if s.curvature else 0.0),
+        pressure=column(lambda b, s: 1.0 if s.pressure else 0.0),
         shedding=np.array([[s.shedding] for s in scenes]),
     )

@@ -3,9 +3,10 @@
 For cell averages q_j = (q₁, q₂)_j the scheme is KT (2000, (4.2)–(4.5)):
 
     dq_j/dt = −(H_{j+½} − H_{j−½})/Δν + S(q_j),
-    H_{j+½} = ½[F(q⁺_{j+½}) + F(q⁻_{j+½})] − ½ a_{j+½} (q⁺_{j+½} − q⁻_{j+½}),
+    H_{j+½} = ½[F(q⁺_{j+½}) + F(q⁻_{j+½})] − ½ a_{j+½} (w⁺_{j+½} − w⁻_{j+½}),
 
-with q^∓ the limited piecewise-linear reconstructions from the left/right cell and a_{j+½} the
+with q^∓ the limited piecewise-linear reconstructions from the left/right cell, w = (q₁, m) the
+variables the diffusion acts on (m rather than q₂, so a layer at rest is not pushed), and a_{j+½} the
 largest spectral radius of ∂F/∂q at q^± (generated bound |T/2| + √|disc|, real or complex
 speeds). The flux depends on ν through g, b₁: it is evaluated with the face geometry.
 
@@ -76,13 +77,15 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None):
         pressure = balance.flux_pressure_m(q1_s, grid.g_face, psi_s, eps, k_face)
         f2 = balance.flux_transport_m(u_s, m_s, q1_s, grid.sqrt_g_face, eps, omega) + pressure
         speed = balance.wave_speed_bound(q1_s / grid.g_face, u_s, grid.g_face, grid.alpha, psi_s, eps, omega, k_face)
-        return f1, f2, pressure, balance.q2_from_momentum(m_s, q1_s, eps, omega), speed
+        return f1, f2, pressure, m_s, speed
 
-    f1_l, f2_l, p_l, q2_l, a_l = face_state(q1_l, m_l)
-    f1_r, f2_r, p_r, q2_r, a_r = face_state(q1_r, m_r)
+    f1_l, f2_l, p_l, m_l, a_l = face_state(q1_l, m_l)
+    f1_r, f2_r, p_r, m_r, a_r = face_state(q1_r, m_r)
     a = np.maximum(a_l, a_r)
     H1 = 0.5 * (f1_l + f1_r) - 0.5 * a * (q1_r - q1_l)
-    H2 = 0.5 * (f2_l + f2_r) - 0.5 * a * (q2_r - q2_l)
+    # The momentum diffusion acts on m, not q₂ = m + εωq₁²: the εωq₁² background of a layer at
+    # rest is not a jump to be smoothed, and diffusing it would push a resting layer.
+    H2 = 0.5 * (f2_l + f2_r) - 0.5 * a * (m_r - m_l)
     # A resting cell gives no mass through a face, neither by transport nor by the scheme's
     # diffusion: between two resting cells the face is closed; between a resting and a moving
     # cell it carries the moving side's own flux if that flows into the resting cell (upwind),
@@ -103,7 +106,7 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None):
     k_cell = _earth_pressure(grid, np.roll(u, -1, axis=-1) - np.roll(u, 1, axis=-1))
     S = balance.source_gravity(q1, grid.sqrt_g, grid.b2) + grid.curvature * (
         balance.source_curvature_m(u, m, q1, grid.sqrt_g, grid.beta, eps, omega)
-        + balance.source_pressure(q1, grid.g, grid.beta, psi, eps, k_cell))
+        + grid.pressure * balance.source_pressure(q1, grid.g, grid.beta, psi, eps, k_cell))
     L1 = -(H1 - np.roll(H1, 1, axis=-1)) / grid.dnu
     L2 = -(H2_out - np.roll(H2_in, 1, axis=-1)) / grid.dnu + S
     if source is not None:
