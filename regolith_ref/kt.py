@@ -68,13 +68,16 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None):
     m_l = np.where(rest_face, 0.0, m + 0.5 * dm)
     m_r = np.where(rest_face, 0.0, np.roll(m - 0.5 * dm, -1, axis=-1))
     k_face = _earth_pressure(grid, np.roll(u, -1, axis=-1) - u)
+    # A switched-off term is skipped, not multiplied by zero, when the whole batch has it off.
+    with_pressure = bool(np.any(grid.pressure))
+    with_curvature = bool(np.any(grid.curvature))
 
     def face_state(q1_s, m_s):  # -> mass flux, momentum flux, its pressure part, q₂, speed
         u_s = balance.velocity_from_momentum(q1_s, m_s, grid.sqrt_g_face, q1_tol)
         m_s = balance.momentum_from_velocity(q1_s, u_s, grid.sqrt_g_face)
         psi_s = balance.basal_pressure(u_s, grid.g_face, grid.alpha, grid.b1_face, omega)
         f1 = balance.flux_mass_m(m_s, grid.g_face)
-        pressure = balance.flux_pressure_m(q1_s, grid.g_face, psi_s, eps, k_face)
+        pressure = balance.flux_pressure_m(q1_s, grid.g_face, psi_s, eps, k_face) if with_pressure else 0.0 * q1_s
         f2 = balance.flux_transport_m(u_s, m_s, q1_s, grid.sqrt_g_face, eps, omega) + pressure
         speed = balance.wave_speed_bound(q1_s / grid.g_face, u_s, grid.g_face, grid.alpha, psi_s, eps, omega, k_face)
         return f1, f2, pressure, m_s, speed
@@ -104,9 +107,11 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None):
 
     psi = balance.basal_pressure(u, grid.g, grid.alpha, grid.b1, omega)
     k_cell = _earth_pressure(grid, np.roll(u, -1, axis=-1) - np.roll(u, 1, axis=-1))
-    S = balance.source_gravity(q1, grid.sqrt_g, grid.b2) + grid.curvature * (
-        balance.source_curvature_m(u, m, q1, grid.sqrt_g, grid.beta, eps, omega)
-        + grid.pressure * balance.source_pressure(q1, grid.g, grid.beta, psi, eps, k_cell))
+    S = balance.source_gravity(q1, grid.sqrt_g, grid.b2)
+    if with_curvature:
+        S = S + grid.curvature * balance.source_curvature_m(u, m, q1, grid.sqrt_g, grid.beta, eps, omega)
+        if with_pressure:
+            S = S + grid.curvature * grid.pressure * balance.source_pressure(q1, grid.g, grid.beta, psi, eps, k_cell)
     L1 = -(H1 - np.roll(H1, 1, axis=-1)) / grid.dnu
     L2 = -(H2_out - np.roll(H2_in, 1, axis=-1)) / grid.dnu + S
     if source is not None:

@@ -197,3 +197,16 @@ def test_pressure_switch_removes_exactly_the_pressure_terms():
     grid = run_on.grid
     assert np.all(off.R == balance.source_gravity(run_on.q1, grid.sqrt_g, grid.b2))
     assert np.any(on.R != off.R)
+
+
+def test_stopping_early_does_not_change_the_deposit():
+    """A scene that stops at rest is a fixed point: forcing more steps changes no bit (figure 11)."""
+    scene = Scene(omega=0.34, delta_deg=4.0, cells=128, t_end=100.0)
+    r = solve(scene)
+    assert r.summary["stopped"] and r.summary["t_final"] < scene.t_end and r.summary["moving_fraction"] == 0.0
+    run = _Run([scene], None, [(r.h[-1], r.u[-1])])
+    q1, m = run.q1.copy(), run.m.copy()
+    for _ in range(50):
+        tend = run._tendencies(run.q1, run.m, run.t)
+        run._step(tend, np.array([0.05]))
+    assert np.array_equal(run.q1, q1) and np.array_equal(run.m, m)
