@@ -260,5 +260,7 @@ EXPORTS = [
      "ū₂ = m/(√g q₁), desingularised for q₁ < q₁,tol (Kurganov & Petrova 2007)."),
     ("momentum_from_velocity", SQRT * Q1 * U, (Q1, U, SQRT), "m = √g q₁ ū₂ = g^{3/2} h ū₂, (4.1)."),
     ("mass_from_vertical_extent", SQRT * Hh, (Hh, SQRT), "q₁ = gh = √g H with H = √g h, (4.1a), (2.20)."),
+    ("mass_from_depth", GG * Hh, (Hh, GG), "q₁ = gh, (4.1a)."),
+    ("depth_from_mass", Q1 / GG, (Q1, GG), "h = q₁/g, (4.1a)."),
     ("vertical_extent", Q1 / SQRT, (Q1, SQRT), "H = √g h = q₁/√g, (2.20)."),
 ]

@@ -129,7 +129,25 @@ for name, sign in (("plus", 1), ("minus", -1)):
     cos_c = -(1 + sign * 2 * D0 * sin_c) / w0
     assert sp.simplify(sp.expand(sin_c**2 + cos_c**2 - 1)) == 0
 
+# %% [markdown]
+# For the solver of the critical angles: multiplied by Δ the condition reads
+# a cos θ + b sin θ = c with a = ω_th² − Ā, b = ±2d₀Δ, c = −Δ, finite for a near-circular body.
+
+# %%
+A2_minus_A1_sym, sign_sym = sp.symbols("A2_minus_A1 sign", real=True)
+Delta_of = A2_minus_A1_sym / 2
+stationary_coefficients = (omega_th_sq - (A1 + Delta_of), sign_sym * 2 * d0 * Delta_of, -Delta_of)
+for name, sign in (("plus", 1), ("minus", -1)):
+    scaled = (stationary_coefficients[0] * sp.cos(theta) + stationary_coefficients[1] * sp.sin(theta)
+              - stationary_coefficients[2]).subs(sign_sym, sign)
+    target = (Delta * stationary[name]).subs({w0: (omega_th_sq - Abar) / Delta, D0: d0})
+    target = target.subs({Abar: A1 + Delta_of, Delta: Delta_of})
+    assert sp.simplify(scaled - target) == 0
+
 EXPORTS = [
+    ("critical_angle_coefficients", stationary_coefficients,
+     (mu_e, tan_delta, sign_sym, A1, A2_minus_A1_sym, omega_th_sq),
+     "(a, b, c) of the stationarity condition a cos 2ν + b sin 2ν = c of f^± (sign ±1), from (3.6)."),
     ("basal_pressure_factor", psi, (u, nu, mu_e, omega, b1), "Basal normal pressure factor ψ, (2.33b)."),
     ("lift_off_far", lift_root_far, (nu, mu_e, omega, b1),
      "Lift-off root of ψ = 0 of larger magnitude (u_l⁻ for ω > 0), (3.11), cancellation-free."),

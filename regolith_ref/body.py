@@ -176,8 +176,8 @@ class Body:
         tan_delta = math.tan(math.radians(delta_deg))
         if tan_delta == 0.0:
             # A smooth body is static only at ω_th; grains first yield where the δ → 0 limit of
-            # the stationarity condition puts them, cos 2ν_c = Δ/(Ā − ω_th²).
-            nu_c = 0.5 * math.acos(0.5 * self.A2_minus_A1 / self._abar_minus_th)
+            # the stationarity condition puts them.
+            nu_c = self._stationary_angles(0.0, +1)[0] / 2
             return StaticBand(delta_deg, self.omega_th, self.omega_th, nu_c, nu_c)
         upper = [(self.A1, 0.0)]  # the major axis: f⁺ → A₁ = ω_sh² as ν → 0
         for theta in self._stationary_angles(tan_delta, +1):
@@ -190,21 +190,12 @@ class Body:
         return StaticBand(delta_deg, math.sqrt(max(omega_minus_sq, 0.0)), math.sqrt(omega_plus_sq),
                           nu_c_minus, nu_c_plus)
 
-    @cached_property
-    def _abar_minus_th(self):
-        return self.A1 + 0.5 * self.A2_minus_A1 - self.omega_th_sq
-
     def _stationary_angles(self, tan_delta, sign):
-        """θ = 2ν in [0, π] solving w₀ cos θ ± 2d₀ sin θ + 1 = 0 (derivation/statics.py).
-
-        Multiplied through by Δ = (A₂ − A₁)/2 so that a near-circular body (Δ → 0) stays finite.
-        """
-        delta_half = 0.5 * self.A2_minus_A1
-        a = -self._abar_minus_th  # Δ·w₀
-        b = sign * 2.0 * self.alpha * tan_delta * delta_half  # Δ·(±2d₀)
-        radius = math.hypot(a, b)
-        phase = math.atan2(b, a)
-        spread = math.acos(-delta_half / radius)
+        """θ = 2ν in [0, π] solving the generated stationarity condition a cos θ + b sin θ = c of
+        f^± (derivation/statics.py), as √(a² + b²) cos(θ − atan2(b, a)) = c."""
+        a, b, c = (float(x) for x in statics.critical_angle_coefficients(
+            self.mu_e, tan_delta, sign, self.A1, self.A2_minus_A1, self.omega_th_sq))
+        phase, spread = math.atan2(b, a), math.acos(c / math.hypot(a, b))
         angles = []
         for theta in (phase + spread, phase - spread):
             theta = math.remainder(theta, 2.0 * math.pi)

@@ -44,7 +44,7 @@ def equipotential(scene, mass=None):
         return np.maximum(h, 0.0)
 
     def excess(C):
-        return float(np.sum(g * depth(C)) * dnu) - mass
+        return float(np.sum(balance.mass_from_depth(depth(C), g)) * dnu) - mass
 
     lo, hi = -1.0, 1.0
     while excess(lo) > 0:
@@ -53,4 +53,4 @@ def equipotential(scene, mass=None):
         hi *= 2.0
     C = brentq(excess, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
     h = depth(C)
-    return Equipotential(nu=nu, h=h, H=balance.vertical_extent(g * h, sqrt_g), C=C, mass=mass)
+    return Equipotential(nu=nu, h=h, H=balance.vertical_extent(balance.mass_from_depth(h, g), sqrt_g), C=C, mass=mass)

@@ -24,5 +24,5 @@ def initial_state(scene, grid, b, state=None):
     h, u = (np.broadcast_to(np.asarray(x, float), grid.nu.shape) for x in state)
     if not (np.all(np.isfinite(h)) and np.all(np.isfinite(u)) and np.all(h >= 0)):
         raise ValueError("initial_state: h must be finite and >= 0, u finite, both of shape (cells,)")
-    q1 = grid.g[b] * h
+    q1 = balance.mass_from_depth(h, grid.g[b])
     return q1, balance.momentum_from_velocity(q1, u, grid.sqrt_g[b])

@@ -79,7 +79,7 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None):
         f1 = balance.flux_mass_m(m_s, grid.g_face)
         pressure = balance.flux_pressure_m(q1_s, grid.g_face, psi_s, eps, k_face) if with_pressure else 0.0 * q1_s
         f2 = balance.flux_transport_m(u_s, m_s, q1_s, grid.sqrt_g_face, eps, omega) + pressure
-        speed = balance.wave_speed_bound(q1_s / grid.g_face, u_s, grid.g_face, grid.alpha, psi_s, eps, omega, k_face)
+        speed = balance.wave_speed_bound(balance.depth_from_mass(q1_s, grid.g_face), u_s, grid.g_face, grid.alpha, psi_s, eps, omega, k_face)
         return f1, f2, pressure, m_s, speed
 
     f1_l, f2_l, p_l, m_l, a_l = face_state(q1_l, m_l)

@@ -62,7 +62,7 @@ class _Run:
         limiter, theta, integrator = scenes[0].limiter, scenes[0].theta, scenes[0].integrator
         self.numerics = (limiter, theta)
         self.weights = SSP[integrator]
-        q1, m = zip(*(make_initial_state(s, self.grid, b, st) for b, s in enumerate(scenes) for st in [states[b]]))
+        q1, m = zip(*(make_initial_state(s, self.grid, b, state) for b, (s, state) in enumerate(zip(scenes, states))))
         self.q1, self.m = np.stack(q1), np.stack(m)
         self.mass_initial = self.q1.sum(axis=-1) * self.grid.dnu
         self.q1_tol = DRY_FRACTION * np.maximum(self.q1.mean(axis=-1, keepdims=True), 1e-300)
@@ -93,7 +93,7 @@ class _Run:
         while self.active.any():
             tend = self._tendencies(self.q1, self.m, self.t)
             at_rest = self._at_rest(tend)
-            self._finish(self.active & at_rest, stopped=True)
+            self._stop(self.active & at_rest)
             if not self.active.any():
                 break
             tau = self._step_size(tend)
@@ -113,9 +113,7 @@ class _Run:
         speed = tend.speed[:, 0]
         with np.errstate(divide="ignore"):
             tau = np.where(speed > 0.0, self.cfl * self.grid.dnu / speed, np.inf)
-        target = np.array([self.times[b][min(self.next_out[b], len(self.times[b]) - 1)]
-                           for b in range(len(self.scenes))])
-        return np.minimum(tau, target - self.t)
+        return np.minimum(tau, self._target() - self.t)
 
     def _step(self, tend, tau):
         """One SSP-RK step of every active scene, redone with a smaller τ where a stage breaks the CFL bound."""
@@ -176,15 +174,16 @@ class _Run:
             if self.next_out[b] == len(times):
                 self.active[b] = False
                 self.t_final[b] = self.t[b]
-        ended = ~self.active & ~self.stopped & (self.t_final == self.t) & (self.steps >= 0)
-        if ended.any():
+        ended = ~self.active & ~self.stopped & (self.t_final == self.t)
+        if ended.any():  # reached t_end: say whether it is at rest there too
             tend = self._tendencies(self.q1, self.m, self.t)
             self.stopped |= ended & self._at_rest(tend)
 
-    def _finish(self, mask, stopped):
+    def _stop(self, mask):
+        """Scenes at rest: the remaining snapshots are the (fixed-point) current state."""
         for b in np.nonzero(mask)[0]:
             self.active[b] = False
-            self.stopped[b] = stopped
+            self.stopped[b] = True
             self.t_final[b] = self.t[b]
             for time in self.times[b][self.next_out[b]:]:
                 self.snapshots[b].append((time, self.q1[b].copy(), self.m[b].copy()))
@@ -198,7 +197,7 @@ class _Run:
         g, sqrt_g = grid.g[b], grid.sqrt_g[b]
         eps, omega = grid.epsilon[b, 0], grid.omega[b, 0]
         u = balance.velocity_from_momentum(q1, m, sqrt_g, self.q1_tol[b, 0])
-        h = q1 / g
+        h = balance.depth_from_mass(q1, g)
         H = balance.vertical_extent(q1, sqrt_g)
         ledger = self.ledgers[b]
         mass_final = float(q1[-1].sum() * grid.dnu)

@@ -47,7 +47,7 @@ BASE = {
     "u": _floats(-3.0, 3.0), "h": _floats(0.0, 10.0), "b1": _signed(-5.0, 1.0), "tan_delta": _floats(0.0, 3.0),
     "phi": _floats(0.0, math.radians(89.0)), "q1": _floats(1e-6, 10.0), "q2": _floats(-10.0, 10.0),
     "q3": _floats(0.0, 1.0), "g": _floats(1e-4, 5.0), "psi": _floats(-5.0, 1.0),
-    "epsilon": _floats(1e-4, 0.1), "k": _floats(0.1, 5.0), "sigma": st.sampled_from([-1.0, 1.0]),
+    "epsilon": _floats(1e-4, 0.1), "k": _floats(0.1, 5.0), "sigma": st.sampled_from([-1.0, 1.0]), "sign": st.sampled_from([-1.0, 1.0]),
     "sqrt_g": _floats(1e-2, 3.0), "b2": _floats(-3.0, 3.0), "beta_": _floats(-0.5, 0.5),
     "alpha": _floats(1e-3, 1e3), "m": _floats(-10.0, 10.0), "L1": _floats(-10.0, 10.0),
     "L2": _floats(-10.0, 10.0), "q1_tol": _floats(1e-12, 1e-3), "eta": _floats(0.0, 1.0), "C": _floats(-5.0, 5.0),
@@ -56,7 +56,7 @@ BASE = {
 OVERRIDES = {"static_bound_upper": {"tan_delta": _floats(1e-8, 3.0)},
              "static_bound_lower": {"tan_delta": _floats(1e-8, 3.0)}}
 MU_RANGE = {"near_circle": (SWITCH, 50.0), "near_flat": (1e-6, SWITCH)}
-DISCRETE = {"sigma"}
+DISCRETE = {"sigma", "sign"}
 
 
 def _exports():

@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "mixture_flux", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "vertical_extent"]
+__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "mixture_flux", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "vertical_extent"]
 
 
 def velocity_from_state(q1, q2, g, epsilon, omega):
@@ -198,6 +198,22 @@ def mass_from_vertical_extent(h, sqrt_g):
     Operations: 1.
     """
     return h*sqrt_g
+
+
+def mass_from_depth(h, g):
+    """q₁ = gh, (4.1a).
+
+    Operations: 1.
+    """
+    return g*h
+
+
+def depth_from_mass(q1, g):
+    """h = q₁/g, (4.1a).
+
+    Operations: 1.
+    """
+    return q1/g
 
 
 def vertical_extent(q1, sqrt_g):

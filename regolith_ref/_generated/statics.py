@@ -4,7 +4,16 @@
 
 import numpy
 
-__all__ = ["basal_pressure_factor", "lift_off_far", "lift_off_near", "earth_pressure_active", "earth_pressure_passive", "static_bound_upper", "static_bound_lower"]
+__all__ = ["critical_angle_coefficients", "basal_pressure_factor", "lift_off_far", "lift_off_near", "earth_pressure_active", "earth_pressure_passive", "static_bound_upper", "static_bound_lower"]
+
+
+def critical_angle_coefficients(mu_e, tan_delta, sign, A1, A2_minus_A1, omega_th_sq):
+    """(a, b, c) of the stationarity condition a cos 2ν + b sin 2ν = c of f^± (sign ±1), from (3.6).
+
+    Operations: 10.
+    """
+    _x0 = (1/2)*A2_minus_A1
+    return (-A1 - _x0 + omega_th_sq, A2_minus_A1*sign*tan_delta*numpy.sinh(mu_e)*numpy.cosh(mu_e), -_x0)
 
 
 def basal_pressure_factor(u, nu, mu_e, omega, b1):
