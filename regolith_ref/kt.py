@@ -41,12 +41,20 @@ def _minmod3(a, b, c):
 
 
 def slopes(q, limiter, theta):
-    """Δν × the slope of q in each cell: generalised minmod(θ) (KT 2000, (2.10)) or central."""
+    """Δν × the slope of q in each cell: generalised minmod(θ) (KT 2000, (2.10)), the
+    monotonised-central limiter (van Leer 1977; θ = 2 of the same family) or central (unlimited)."""
     back = q - np.roll(q, 1, axis=-1)
     ahead = np.roll(q, -1, axis=-1) - q
     if limiter == "none":
         return 0.5 * (back + ahead)
+    if limiter == "mc":
+        theta = 2.0
     return _minmod3(theta * back, 0.5 * (back + ahead), theta * ahead)
+
+
+def central_flux(f_l, f_r, w_l, w_r, a):
+    """The KT (2000, (4.4)) face flux ½[F(q⁻) + F(q⁺)] − ½ a (w⁺ − w⁻) of any system."""
+    return 0.5 * (f_l + f_r) - 0.5 * a * (w_r - w_l)
 
 
 def _earth_pressure(grid, du):
@@ -85,10 +93,10 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None):
     f1_l, f2_l, p_l, m_l, a_l = face_state(q1_l, m_l)
     f1_r, f2_r, p_r, m_r, a_r = face_state(q1_r, m_r)
     a = np.maximum(a_l, a_r)
-    H1 = 0.5 * (f1_l + f1_r) - 0.5 * a * (q1_r - q1_l)
+    H1 = central_flux(f1_l, f1_r, q1_l, q1_r, a)
     # The momentum diffusion acts on m, not q₂ = m + εωq₁²: the εωq₁² background of a layer at
     # rest is not a jump to be smoothed, and diffusing it would push a resting layer.
-    H2 = 0.5 * (f2_l + f2_r) - 0.5 * a * (m_r - m_l)
+    H2 = central_flux(f2_l, f2_r, m_l, m_r, a)
     # A resting cell gives no mass through a face, neither by transport nor by the scheme's
     # diffusion: between two resting cells the face is closed; between a resting and a moving
     # cell it carries the moving side's own flux if that flows into the resting cell (upwind),

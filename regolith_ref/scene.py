@@ -11,7 +11,7 @@ import tomllib
 
 from regolith_ref.body import MU_E_MAX, MU_E_MIN
 
-LIMITERS = ("minmod", "none")
+LIMITERS = ("minmod", "mc", "none")
 INTEGRATORS = ("ssp-rk2", "ssp-rk3")
 
 

@@ -48,7 +48,7 @@ def test_shipped_scenes_load(path):
     ("numerics", "cells", 64.0, "numerics.cells must be an integer"),
     ("numerics", "t_end", -1.0, "numerics.t_end must be in (0, 1e+07]"),
     ("numerics", "cfl", 0.8, "numerics.cfl must be in (0, 0.5]"),
-    ("numerics", "limiter", "superbee", "numerics.limiter must be one of minmod, none"),
+    ("numerics", "limiter", "superbee", "numerics.limiter must be one of minmod, mc, none"),
     ("numerics", "integrator", "euler", "numerics.integrator must be one of ssp-rk2, ssp-rk3"),
     ("numerics", "bogus", 1, "unknown key numerics.bogus"),
     ("physics", "coriolis", "yes", "physics.coriolis must be true or false"),
