@@ -59,6 +59,16 @@ class KernelPrinter(NumPyPrinter):
             text = f"{function}({text}, {self._print(arg)})"
         return text
 
+    def _print_Pow(self, expr, rational=False):
+        # Small integer powers as products: NumPy sends x**3, x**4, x**-2 … to pow(), ten times
+        # the cost of a multiplication, and these sit in the solver's inner loop.
+        n = expr.exp
+        if n.is_Integer and 3 <= abs(int(n)) <= 4 or n == -2:
+            base = self.parenthesize(expr.base, 1000)
+            product = "*".join([base] * abs(int(n)))
+            return f"({product})" if n > 0 else f"(1/({product}))"
+        return super()._print_Pow(expr, rational=rational)
+
     def _print_nonzero_or_one(self, expr):
         x = self._print(expr.args[0])
         return f"numpy.where({x} == 0, 1.0, {x})"

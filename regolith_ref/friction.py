@@ -14,4 +14,5 @@ import numpy as np
 def clamp(m_star, impulse):
     """(m after friction, mask of cells that friction brought to rest)."""
     stopped = np.abs(m_star) <= impulse
-    return np.where(stopped, 0.0, m_star - np.sign(m_star) * impulse), stopped
+    # m* − clip(m*, −τf, τf) is m* − sgn(m*)τf where friction loses, and exactly 0 where it holds.
+    return m_star - np.clip(m_star, -impulse, impulse), stopped

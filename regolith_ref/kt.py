@@ -35,21 +35,30 @@ class Tendencies:
 
 
 def _minmod3(a, b, c):
-    same = (np.sign(a) == np.sign(b)) & (np.sign(b) == np.sign(c))
-    smallest = np.minimum(np.minimum(np.abs(a), np.abs(b)), np.abs(c))
-    return np.where(same, np.sign(a) * smallest, 0.0)
+    """minmod(a, b, c): the smallest in magnitude if all share a sign, else 0 (min/max form)."""
+    return np.maximum(np.minimum(np.minimum(a, b), c), 0.0) + np.minimum(np.maximum(np.maximum(a, b), c), 0.0)
+
+
+def ahead(x):
+    """x_{j+1} on the periodic grid (np.roll's result at a fraction of its call cost)."""
+    return np.concatenate((x[..., 1:], x[..., :1]), axis=-1)
+
+
+def behind(x):
+    """x_{j−1} on the periodic grid."""
+    return np.concatenate((x[..., -1:], x[..., :-1]), axis=-1)
 
 
 def slopes(q, limiter, theta):
     """Δν × the slope of q in each cell: generalised minmod(θ) (KT 2000, (2.10)), the
     monotonised-central limiter (van Leer 1977; θ = 2 of the same family) or central (unlimited)."""
-    back = q - np.roll(q, 1, axis=-1)
-    ahead = np.roll(q, -1, axis=-1) - q
+    back = q - behind(q)
+    fore = ahead(q) - q
     if limiter == "none":
-        return 0.5 * (back + ahead)
+        return 0.5 * (back + fore)
     if limiter == "mc":
         theta = 2.0
-    return _minmod3(theta * back, 0.5 * (back + ahead), theta * ahead)
+    return _minmod3(theta * back, 0.5 * (back + fore), theta * fore)
 
 
 def central_flux(f_l, f_r, w_l, w_r, a):
@@ -66,65 +75,51 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None):
     """The semi-discrete right-hand sides at (q₁, m); ``source`` = (s₁, s₂) added to (4.2)–(4.3)."""
     limiter, theta = numerics
     eps, omega = grid.epsilon, grid.omega
-    u = balance.velocity_from_momentum(q1, m, grid.sqrt_g, q1_tol)
     rest = m == 0.0
-    rest_face = rest & np.roll(rest, -1, axis=-1)
+    any_rest = bool(rest.any())
 
     d1, dm = slopes(q1, limiter, theta), slopes(m, limiter, theta)
-    q1_l = np.maximum(q1 + 0.5 * d1, 0.0)
-    q1_r = np.maximum(np.roll(q1 - 0.5 * d1, -1, axis=-1), 0.0)
-    m_l = np.where(rest_face, 0.0, m + 0.5 * dm)
-    m_r = np.where(rest_face, 0.0, np.roll(m - 0.5 * dm, -1, axis=-1))
-    k_face = _earth_pressure(grid, np.roll(u, -1, axis=-1) - u)
-    # A switched-off term is skipped, not multiplied by zero, when the whole batch has it off.
-    with_pressure = bool(np.any(grid.pressure))
-    with_curvature = bool(np.any(grid.curvature))
-
-    def face_state(q1_s, m_s):  # -> mass flux, momentum flux, its pressure part, q₂, speed
-        u_s = balance.velocity_from_momentum(q1_s, m_s, grid.sqrt_g_face, q1_tol)
-        m_s = balance.momentum_from_velocity(q1_s, u_s, grid.sqrt_g_face)
-        psi_s = balance.basal_pressure(u_s, grid.g_face, grid.alpha, grid.b1_face, omega)
-        f1 = balance.flux_mass_m(m_s, grid.g_face)
-        pressure = balance.flux_pressure_m(q1_s, grid.g_face, psi_s, eps, k_face) if with_pressure else 0.0 * q1_s
-        f2 = balance.flux_transport_m(u_s, m_s, q1_s, grid.sqrt_g_face, eps, omega) + pressure
-        speed = balance.wave_speed_bound(balance.depth_from_mass(q1_s, grid.g_face), u_s, grid.g_face, grid.alpha, psi_s, eps, omega, k_face)
-        return f1, f2, pressure, m_s, speed
-
-    f1_l, f2_l, p_l, m_l, a_l = face_state(q1_l, m_l)
-    f1_r, f2_r, p_r, m_r, a_r = face_state(q1_r, m_r)
-    a = np.maximum(a_l, a_r)
+    # Both sides of every face in one array (side, B, N): one kernel call per face quantity.
+    q1_f = np.maximum(np.stack((q1 + 0.5 * d1, ahead(q1 - 0.5 * d1))), 0.0)
+    m_f = np.stack((m + 0.5 * dm, ahead(m - 0.5 * dm)))
+    if any_rest:
+        rest_r = ahead(rest)
+        m_f = np.where(rest & rest_r, 0.0, m_f)
+    u = balance.velocity_from_momentum(q1, m, grid.sqrt_g, q1_tol)
+    k_face = _earth_pressure(grid, ahead(u) - u)
+    _, m_f, f1, f2, p, a_f = balance.face_state(q1_f, m_f, grid.sqrt_g_face, grid.b1_face, grid.alpha, eps, omega,
+                                                k_face, q1_tol)
+    (q1_l, q1_r), (m_l, m_r) = q1_f, m_f
+    (f1_l, f1_r), (f2_l, f2_r), (p_l, p_r) = f1, f2, p
+    a = np.maximum(a_f[0], a_f[1])
     H1 = central_flux(f1_l, f1_r, q1_l, q1_r, a)
     # The momentum diffusion acts on m, not q₂ = m + εωq₁²: the εωq₁² background of a layer at
     # rest is not a jump to be smoothed, and diffusing it would push a resting layer.
     H2 = central_flux(f2_l, f2_r, m_l, m_r, a)
-    # A resting cell gives no mass through a face, neither by transport nor by the scheme's
-    # diffusion: between two resting cells the face is closed; between a resting and a moving
-    # cell it carries the moving side's own flux if that flows into the resting cell (upwind),
-    # else nothing. A deposit thus loses mass only once it yields (m ≠ 0). Across a closed face
-    # each cell feels its own side's pressure, so a dry cell beside a deposit is not pushed.
-    rest_r = np.roll(rest, -1, axis=-1)
-    into_l = rest & ~rest_r & (f1_r < 0.0)  # the moving right cell flows into the resting left one
-    into_r = rest_r & ~rest & (f1_l > 0.0)
-    closed = (rest | rest_r) & ~into_l & ~into_r
-    H1 = np.where(closed, 0.0, np.where(into_l, f1_r, np.where(into_r, f1_l, H1)))
-    H2 = np.where(into_l, f2_r, np.where(into_r, f2_l, H2))
-    H2_out = np.where(closed, p_l, H2)  # the flux cell j sees at its right face
-    H2_in = np.where(closed, p_r, H2)  # the flux cell j + 1 sees at its left face
+    H2_out = H2_in = H2
+    if any_rest:
+        # A resting cell gives no mass through a face, neither by transport nor by the scheme's
+        # diffusion: between two resting cells the face is closed; between a resting and a moving
+        # cell it carries the moving side's own flux if that flows into the resting cell (upwind),
+        # else nothing. A deposit thus loses mass only once it yields (m ≠ 0). Across a closed
+        # face each cell feels its own side's pressure, so a dry cell beside a deposit is not pushed.
+        into_l = rest & ~rest_r & (f1_r < 0.0)  # the moving right cell flows into the resting left one
+        into_r = rest_r & ~rest & (f1_l > 0.0)
+        closed = (rest | rest_r) & ~into_l & ~into_r
+        H1 = np.where(closed, 0.0, np.where(into_l, f1_r, np.where(into_r, f1_l, H1)))
+        H2 = np.where(into_l, f2_r, np.where(into_r, f2_l, H2))
+        H2_out = np.where(closed, p_l, H2)  # the flux cell j sees at its right face
+        H2_in = np.where(closed, p_r, H2)  # the flux cell j + 1 sees at its left face
     # Δt still respects the closed faces' speeds: a resting layer may yield within the step.
     speed = np.max(a, axis=-1, keepdims=True)
 
-    psi = balance.basal_pressure(u, grid.g, grid.alpha, grid.b1, omega)
-    k_cell = _earth_pressure(grid, np.roll(u, -1, axis=-1) - np.roll(u, 1, axis=-1))
-    S = balance.source_gravity(q1, grid.sqrt_g, grid.b2)
-    if with_curvature:
-        S = S + grid.curvature * balance.source_curvature_m(u, m, q1, grid.sqrt_g, grid.beta, eps, omega)
-        if with_pressure:
-            S = S + grid.curvature * grid.pressure * balance.source_pressure(q1, grid.g, grid.beta, psi, eps, k_cell)
-    L1 = -(H1 - np.roll(H1, 1, axis=-1)) / grid.dnu
-    L2 = -(H2_out - np.roll(H2_in, 1, axis=-1)) / grid.dnu + S
+    k_cell = _earth_pressure(grid, ahead(u) - behind(u))
+    u, psi, S, friction = balance.cell_terms(q1, m, grid.sqrt_g, grid.b1, grid.b2, grid.beta, grid.alpha, eps, omega,
+                                             k_cell, grid.tan_delta, grid.curvature, grid.pressure, q1_tol)
+    L1 = -(H1 - behind(H1)) / grid.dnu
+    L2 = -(H2_out - behind(H2_in)) / grid.dnu + S
     if source is not None:
         L1 = L1 + source[0]
         L2 = L2 + source[1]
     R = balance.momentum_tendency(L1, L2, q1, eps, omega)
-    friction = balance.source_friction(q1, np.minimum(psi, 0.0), grid.tan_delta, -1.0)
     return Tendencies(L1=L1, R=R, friction=friction, speed=speed, u=u, psi=psi)

@@ -48,6 +48,7 @@ BASE = {
     "phi": _floats(0.0, math.radians(89.0)), "q1": _floats(1e-6, 10.0), "q2": _floats(-10.0, 10.0),
     "q3": _floats(0.0, 1.0), "g": _floats(1e-4, 5.0), "psi": _floats(-5.0, 1.0),
     "epsilon": _floats(1e-4, 0.1), "k": _floats(0.1, 5.0), "sigma": st.sampled_from([-1.0, 1.0]), "sign": st.sampled_from([-1.0, 1.0]),
+    "c_curv": st.sampled_from([0.0, 1.0]), "c_pres": st.sampled_from([0.0, 1.0]),
     "sqrt_g": _floats(1e-2, 3.0), "b2": _floats(-3.0, 3.0), "beta_": _floats(-0.5, 0.5),
     "alpha": _floats(1e-3, 1e3), "m": _floats(-10.0, 10.0), "L1": _floats(-10.0, 10.0),
     "L2": _floats(-10.0, 10.0), "q1_tol": _floats(1e-12, 1e-3), "eta": _floats(0.0, 1.0), "C": _floats(-5.0, 5.0),
@@ -56,7 +57,7 @@ BASE = {
 OVERRIDES = {"static_bound_upper": {"tan_delta": _floats(1e-8, 3.0)},
              "static_bound_lower": {"tan_delta": _floats(1e-8, 3.0)}}
 MU_RANGE = {"near_circle": (SWITCH, 50.0), "near_flat": (1e-6, SWITCH)}
-DISCRETE = {"sigma", "sign"}
+DISCRETE = {"sigma", "sign", "c_curv", "c_pres"}
 
 
 def _exports():
@@ -131,7 +132,9 @@ def test_generated_kernel_matches_50_digit_mpmath(notebook, name, expr, args):
                 got = kernel(*point)
             gots = got if isinstance(got, tuple) else (got,)
             for j, (g_, e_) in enumerate(zip(gots, exacts)):
-                assume(abs(e_) > mpmath.mpf("1e-200"))
+                if abs(e_) <= mpmath.mpf("1e-200"):  # an output that vanishes here, e.g. friction where ψ > 0
+                    assert abs(float(g_)) <= 1e-200, f"{name}{tuple(point)}[{j}]: {g_!r} where 0 is exact"
+                    continue
                 try:
                     kappa = _condition(f, [mpmath.mpf(x) for x in point], discrete,
                                        j if isinstance(exact, tuple) else None) / abs(e_)

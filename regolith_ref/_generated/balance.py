@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "mixture_flux", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "vertical_extent"]
+__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "mixture_flux", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_state", "cell_terms", "vertical_extent"]
 
 
 def velocity_from_state(q1, q2, g, epsilon, omega):
@@ -52,7 +52,7 @@ def source_curvature(q1, q2, g, beta_, epsilon, omega):
 
     Operations: 11.
     """
-    return beta_*(-epsilon**2*omega**2*q1**4 + q2**2)/(g**2*q1)
+    return beta_*(-epsilon**2*omega**2*((q1)*(q1)*(q1)*(q1)) + q2**2)/(g**2*q1)
 
 
 def source_pressure(q1, g, beta_, psi, epsilon, k):
@@ -156,7 +156,7 @@ def source_curvature_m(u, m, q1, sqrt_g, beta_, epsilon, omega):
 
     Operations: 9.
     """
-    return beta_*u*(2*epsilon*omega*q1**2 + m)/sqrt_g**3
+    return beta_*u*(2*epsilon*omega*q1**2 + m)/((sqrt_g)*(sqrt_g)*(sqrt_g))
 
 
 def momentum_tendency(L1, L2, q1, epsilon, omega):
@@ -180,8 +180,8 @@ def velocity_from_momentum(q1, m, sqrt_g, q1_tol):
 
     Operations: 12.
     """
-    _x0 = q1**4
-    return numpy.sqrt(2)*m*q1/(sqrt_g*numpy.sqrt(_x0 + numpy.maximum(_x0, q1_tol**4)))
+    _x0 = ((q1)*(q1)*(q1)*(q1))
+    return numpy.sqrt(2)*m*q1/(sqrt_g*numpy.sqrt(_x0 + numpy.maximum(_x0, ((q1_tol)*(q1_tol)*(q1_tol)*(q1_tol)))))
 
 
 def momentum_from_velocity(q1, u, sqrt_g):
@@ -214,6 +214,49 @@ def depth_from_mass(q1, g):
     Operations: 1.
     """
     return q1/g
+
+
+def face_state(q1, m, sqrt_g, b1, alpha, epsilon, omega, k, q1_tol):
+    """At a face state (q₁, m): ū₂, m re-formed from ū₂, the mass flux, the momentum flux, its pressure part and the local speed bound, (4.2)–(4.3).
+
+    Operations: 68.
+    """
+    _x0 = sqrt_g**(-1.0)
+    _x1 = numpy.sqrt(2)
+    _x2 = ((q1)*(q1)*(q1)*(q1))
+    _x3 = _x2 + numpy.maximum(_x2, ((q1_tol)*(q1_tol)*(q1_tol)*(q1_tol)))
+    _x4 = 1/numpy.sqrt(_x3)
+    _x5 = _x1*_x4*m
+    _x6 = _x5*q1
+    _x7 = _x0*_x6
+    _x8 = q1**2
+    _x9 = _x5*_x8
+    _x10 = (1/((sqrt_g)*(sqrt_g)))
+    _x11 = _x8*epsilon
+    _x12 = alpha/((sqrt_g)*(sqrt_g)*(sqrt_g)*(sqrt_g))
+    _x13 = _x10*k*(2*_x12*_x8*m**2/_x3 + sqrt_g*(2*_x7*omega + b1))
+    _x14 = (1/2)*_x11*_x13
+    _x15 = _x12*_x6*k + omega*(k + 1)
+    _x16 = epsilon*q1
+    _x17 = _x10*_x16
+    return (_x7, _x9, _x10*_x9, _x1*_x10*_x4*m*q1*(_x11*omega + _x9) - _x14, -_x14, (1/2)*_x0*numpy.sqrt(abs(_x16*(4*_x13 - _x15**2*_x17))) + abs(_x10*_x6 - 1/2*_x15*_x17))
+
+
+def cell_terms(q1, m, sqrt_g, b1, b2, beta_, alpha, epsilon, omega, k, tan_delta, c_curv, c_pres, q1_tol):
+    """In a cell (q₁, m): ū₂, ψ (2.33b), the sources of (4.3) but friction (gravity, curvature × c_curv, pressure × c_curv c_pres) and the friction bound q₁|min(ψ, 0)| tan δ.
+
+    Operations: 48.
+    """
+    _x0 = ((q1)*(q1)*(q1)*(q1))
+    _x1 = _x0 + numpy.maximum(_x0, ((q1_tol)*(q1_tol)*(q1_tol)*(q1_tol)))
+    _x2 = numpy.sqrt(2)*m*q1/numpy.sqrt(_x1)
+    _x3 = _x2/sqrt_g
+    _x4 = (1/((sqrt_g)*(sqrt_g)*(sqrt_g)*(sqrt_g)))
+    _x5 = q1**2
+    _x6 = 2*_x5
+    _x7 = sqrt_g*(2*_x3*omega + b1) + _x4*_x6*alpha*m**2/_x1
+    _x8 = _x4*beta_*c_curv
+    return (_x3, _x7, _x2*_x8*(_x6*epsilon*omega + m) - 1/2*_x5*_x7*_x8*c_pres*epsilon*(k + 1) + b2*q1*sqrt_g, -q1*tan_delta*numpy.minimum(0, _x7))
 
 
 def vertical_extent(q1, sqrt_g):

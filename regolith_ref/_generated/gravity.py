@@ -55,7 +55,7 @@ def shape_A2_minus_A1_near_circle(mu_e):
 
     Operations: 12.
     """
-    _x0 = numpy.cosh(mu_e)**(-2.0)
+    _x0 = (1/((numpy.cosh(mu_e))*(numpy.cosh(mu_e))))
     return (3/8)*numpy.pi*_x0*numpy.tanh(mu_e)*special.hyp2f1(3/2, 5/2, 3, _x0)
 
 
@@ -75,7 +75,7 @@ def omega_th_sq_near_circle(mu_e):
 
     Operations: 10.
     """
-    return (1/8)*numpy.pi*numpy.tanh(mu_e)*special.hyp2f1(3/2, 3/2, 3, numpy.cosh(mu_e)**(-2.0))
+    return (1/8)*numpy.pi*numpy.tanh(mu_e)*special.hyp2f1(3/2, 3/2, 3, (1/((numpy.cosh(mu_e))*(numpy.cosh(mu_e)))))
 
 
 def omega_th_sq_near_flat(mu_e):
@@ -87,7 +87,7 @@ def omega_th_sq_near_flat(mu_e):
     _x1 = numpy.cosh(mu_e)
     _x2 = _x0**2
     _x3 = special.ellipkm1(_x2)
-    return 2*_x0*_x1**4*(_x2*_x3 + _x3 - 2*special.ellipe(_x1**(-2.0)))
+    return 2*_x0*((_x1)*(_x1)*(_x1)*(_x1))*(_x2*_x3 + _x3 - 2*special.ellipe((1/((_x1)*(_x1)))))
 
 
 def gravity_b1(nu, mu_e, omega, A1, A2):

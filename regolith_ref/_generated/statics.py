@@ -35,7 +35,7 @@ def lift_off_far(nu, mu_e, omega, b1):
     _x1 = numpy.cosh(mu_e)
     _x2 = _x0**2 + numpy.sin(nu)**2
     _x3 = _x2**(3/2)
-    return (-_x3*omega - numpy.sqrt(-_x0*_x1*_x3*b1 + _x2**3*omega**2)*numpy.where(omega < 0, -1.0, 1.0))/(_x0*_x1)
+    return (-_x3*omega - numpy.sqrt(-_x0*_x1*_x3*b1 + ((_x2)*(_x2)*(_x2))*omega**2)*numpy.where(omega < 0, -1.0, 1.0))/(_x0*_x1)
 
 
 def lift_off_near(nu, mu_e, omega, b1):
@@ -47,7 +47,7 @@ def lift_off_near(nu, mu_e, omega, b1):
     _x1 = _x0**2 + numpy.sin(nu)**2
     _x2 = _x1**(3/2)
     _x3 = _x2*b1
-    return _x3/(-_x2*omega - numpy.sqrt(-_x0*_x3*numpy.cosh(mu_e) + _x1**3*omega**2)*numpy.where(omega < 0, -1.0, 1.0))
+    return _x3/(-_x2*omega - numpy.sqrt(-_x0*_x3*numpy.cosh(mu_e) + ((_x1)*(_x1)*(_x1))*omega**2)*numpy.where(omega < 0, -1.0, 1.0))
 
 
 def earth_pressure_active(phi, delta):
@@ -55,7 +55,7 @@ def earth_pressure_active(phi, delta):
 
     Operations: 16.
     """
-    _x0 = numpy.cos(delta)**(-2.0)
+    _x0 = (1/((numpy.cos(delta))*(numpy.cos(delta))))
     return 2*_x0/(numpy.sqrt(-_x0*numpy.sin(delta - phi)*numpy.sin(delta + phi)) + 1) - 1
 
 
