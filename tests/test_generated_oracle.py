@@ -52,6 +52,9 @@ BASE = {
     "sqrt_g": _floats(1e-2, 3.0), "b2": _floats(-3.0, 3.0), "beta_": _floats(-0.5, 0.5),
     "alpha": _floats(1e-3, 1e3), "m": _floats(-10.0, 10.0), "L1": _floats(-10.0, 10.0),
     "L2": _floats(-10.0, 10.0), "q1_tol": _floats(1e-12, 1e-3), "eta": _floats(0.0, 1.0), "C": _floats(-5.0, 5.0),
+    # derivation/shallow_water.py: depths either side of a dam, behind its shock, ξ = x/t
+    "h_tol": _floats(1e-12, 1e-3), "xi": _floats(-10.0, 10.0), "h_l": _floats(1e-6, 10.0),
+    "h_r": _floats(1e-6, 10.0), "h_m": _floats(1e-6, 10.0),
 }
 # δ = 0 makes f^± = sc·ω_th²/sc, 0/0 on the axes: Body never evaluates the bounds there.
 OVERRIDES = {"static_bound_upper": {"tan_delta": _floats(1e-8, 3.0)},
