@@ -45,6 +45,7 @@ X0, X1 = -1.0, 1.0
 CELLS = (200, 800, 3200)
 REPEATS = 3
 SAMPLES = 16
+NEAR_DRY = 1e-4  # a film instead of a dry bed: does the peer survive it?
 
 
 def cell_averages(exact, edges):
@@ -126,19 +127,19 @@ def dry_rows():
     front = 2.0 * np.sqrt(G * H_L) * T_RITTER
     exact = lambda x: ritter(x, T_RITTER, H_L, G)[0]  # noqa: E731
     rows = []
-    for n in (200, 800):
-        cases = {"regolith_ref KT": lambda: ours(n, 0.0, T_RITTER),
-                 "PyClaw Roe+efix": lambda: pyclaw_run(n, 0.0, T_RITTER, riemann.shallow_roe_with_efix_1D, 0.9, 1),
-                 "PyClaw HLLE": lambda: pyclaw_run(n, 0.0, T_RITTER, riemann.shallow_hlle_1D, 0.9, 1)}
+    for n, h_right in ((200, 0.0), (800, 0.0), (800, NEAR_DRY)):
+        cases = {"regolith_ref KT": lambda: ours(n, h_right, T_RITTER),
+                 "PyClaw Roe+efix": lambda: pyclaw_run(n, h_right, T_RITTER, riemann.shallow_roe_with_efix_1D, 0.9, 1),
+                 "PyClaw HLLE": lambda: pyclaw_run(n, h_right, T_RITTER, riemann.shallow_hlle_1D, 0.9, 1)}
         for name, run in cases.items():
             with np.errstate(all="ignore"):
                 edges, h, steps, wall, t_reached = run()
             xc = 0.5 * (edges[:-1] + edges[1:])
             finite = bool(np.all(np.isfinite(h)))
             wet = xc[h > 1e-3 * H_L] if finite else np.array([])
-            rows.append(dict(solver=name, N=n, steps=steps, t_reached=t_reached, nan_cells=int(np.sum(np.isnan(h))),
+            rows.append(dict(solver=name, N=n, h_r=h_right, steps=steps, t_reached=t_reached, nan_cells=int(np.sum(np.isnan(h))),
                              h_min=float(np.nanmin(h)) if np.any(np.isfinite(h)) else None,
-                             l1_error=l1(h, edges, exact) if finite else None,
+                             l1_error=l1(h, edges, exact) if finite and h_right == 0.0 else None,
                              front_1e3=float(wet.max()) if wet.size else None, exact_front=front))
             print(rows[-1], flush=True)
     return rows
@@ -183,12 +184,16 @@ def markdown(stoker_table, dry_table, machine):
                      f"{r['us_per_cell_step']:.3f} |")
     lines += ["", "![work-precision](figures/performance/pyclaw_stoker.png)", "",
               f"### Dry bed (Ritter, h_r = 0, t = {T_RITTER:g}; exact dry front at x = {2 * np.sqrt(G * H_L) * T_RITTER:g})", "",
-              "| solver | N | steps | t reached | NaN cells | min h | L1 error | last cell with h > 1e-3 |",
-              "|---|---|---|---|---|---|---|---|"]
+              "| solver | N | h_r | steps | t reached | NaN cells | min h | L1 error | last cell with h > 1e-3 |",
+              "|---|---|---|---|---|---|---|---|---|"]
     fmt = lambda v, f: "—" if v is None else format(v, f)  # noqa: E731
     for r in dry_table:
-        lines.append(f"| {r['solver']} | {r['N']} | {r['steps']} | {r['t_reached']:.4g} | {r['nan_cells']} | "
+        lines.append(f"| {r['solver']} | {r['N']} | {r['h_r']:g} | {r['steps']} | {r['t_reached']:.4g} | {r['nan_cells']} | "
                      f"{fmt(r['h_min'], '.3g')} | {fmt(r['l1_error'], '.3e')} | {fmt(r['front_1e3'], '.4f')} |")
+    lines += ["", "`t reached` is the time of the frame each code returns; PyClaw's Controller returns its frame",
+              "at t_final although the solver's `numsteps` stopped where NaN appeared, and the state holds",
+              "the NaN. `min h` is over the finite cells. The 1e-3 contour of the exact Ritter depth lies at "
+              f"x = {2 * np.sqrt(G * H_L) * T_RITTER - 3 * T_RITTER * np.sqrt(1e-3 * G * H_L):.4f}.", ""]
     return "\n".join(lines) + "\n"
 
 
