@@ -185,3 +185,18 @@ def test_ritter_depth_and_front_converge():
         assert np.sum(r.h[ahead]) < 1e-100 * np.sum(r.h)
     assert errors[1] < 2.0e-3 and errors[0] / errors[1] > 3.5  # measured 6.9e-3, 1.8e-3
     assert 0.0 < lags[1] < 0.05 and lags[1] < 0.65 * lags[0], lags
+
+
+def test_grid_as_bounds_and_count_equals_the_edge_array():
+    h0 = np.where(np.arange(50) < 25, H_L, H_R)
+    by_edges = solve_shallow_water(h0, np.zeros(50), np.linspace(-1.0, 1.0, 51), 0.1)
+    by_bounds = solve_shallow_water(h0, np.zeros(50), (-1.0, 1.0, 50), 0.1)
+    assert np.array_equal(by_edges.h, by_bounds.h) and by_edges.steps == by_bounds.steps
+
+
+@pytest.mark.parametrize("change,word", [(dict(cfl=0.6), "cfl"), (dict(h0=-np.ones(10)), "h0"),
+                                         (dict(x_edges=np.array([0.0, 1.0, 3.0])), "x_edges")])
+def test_bad_input_is_refused_naming_it(change, word):
+    args = dict(h0=np.ones(10), hu0=np.zeros(10), x_edges=(0.0, 1.0, 10), t_end=0.1) | change
+    with pytest.raises(ValueError, match=word):
+        solve_shallow_water(**args)
