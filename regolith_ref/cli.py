@@ -51,6 +51,13 @@ def _parser():
     equi.add_argument("scene", help="scene TOML file")
     equi.add_argument("--out", required=True, help="output folder")
     equi.add_argument("--force", action="store_true", help="overwrite an existing output folder")
+    sweep = commands.add_parser("sweep", help="run a grid of scenes; write sweep.csv, sweep.json and plots")
+    sweep.add_argument("sweep", help="sweep TOML file (format: README, regolith_ref.sweep)")
+    sweep.add_argument("--out", required=True, help="output folder; re-running into it resumes the sweep")
+    sweep.add_argument("--force", action="store_true", help="delete the output folder and rerun every point")
+    where = sweep.add_mutually_exclusive_group()
+    where.add_argument("--workers", help="local process pool size, an integer >= 1 (default: the CPU count)")
+    where.add_argument("--scheduler", help="address of a Dask distributed scheduler to run on instead")
     return parser
 
 
@@ -174,6 +181,55 @@ def run_equipotential(args):
     return 0
 
 
+def run_sweep(args):
+    import concurrent.futures
+    import multiprocessing
+    import os
+
+    from regolith_ref.sweep import Sweep, SweepError, check_folder, run_sweep as sweep_points
+
+    try:
+        sweep = Sweep.from_toml(args.sweep)
+        check_folder(sweep, args.out, args.force)
+    except SweepError as error:
+        raise UsageError(str(error)) from None
+    if args.scheduler is None:
+        workers = os.cpu_count() or 1
+        if args.workers is not None:
+            workers = _number("--workers", args.workers, "an integer >= 1", lambda v: v >= 1 and v == int(v))
+        workers = int(workers)
+        # spawn: a forked child would inherit the parent's threads and locks (a Dask client's, say)
+        executor = concurrent.futures.ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"))
+        closing = executor
+    else:
+        client = _dask_client(args.scheduler)
+        workers = max(1, sum(client.nthreads().values()))
+        executor, closing = client.get_executor(), client
+    try:
+        with closing:
+            outcome = sweep_points(sweep, args.out, executor, workers=workers, force=args.force,
+                                   progress=_progress_bar())
+    except KeyboardInterrupt:
+        print("\nregolith: interrupted; finished points are kept: run the same command to resume", file=sys.stderr)
+        return 130
+    if outcome.failed:
+        print(f"regolith: {outcome.failed} of {len(outcome.rows)} sweep points failed: see the error column of "
+              f"{os.path.join(args.out, 'sweep.csv')}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def _dask_client(address):
+    try:
+        import distributed
+    except ImportError:
+        raise UsageError("--scheduler needs dask.distributed: pip install 'regolith_ref[dask]'") from None
+    try:
+        return distributed.Client(address)
+    except (OSError, TimeoutError, ValueError) as error:
+        raise UsageError(f"--scheduler {address!r}: cannot connect ({error})") from None
+
+
 def main(argv=None):
     try:
         args = _parser().parse_args(argv)
@@ -181,6 +237,8 @@ def main(argv=None):
             return run(args)
         if args.command == "equipotential":
             return run_equipotential(args)
+        if args.command == "sweep":
+            return run_sweep(args)
         out = analyze(args)
     except UsageError as error:
         print(f"regolith: error: {error}", file=sys.stderr)

@@ -1,0 +1,194 @@
+"""`regolith sweep`: the table equals each point solved alone, the local pool and a Dask
+cluster give the same bytes, resume after an interruption, failing points, bad sweep files
+(exit 2, one line, nothing written), and refusal of a folder holding a different sweep."""
+
+from concurrent.futures import ThreadPoolExecutor
+import csv
+import json
+import tomllib
+
+import pytest
+
+from regolith_ref import solve
+from regolith_ref import sweep as sweep_module
+from regolith_ref.cli import main
+from regolith_ref.result import SUMMARY_KEYS
+from regolith_ref.sweep import Sweep, run_sweep
+
+# Six points in two `cells` groups (so two batches), across ω_sh = 1.06 so that some shed.
+SWEEP = """
+plot = ["shed_fraction", "H_max"]
+[sweep]
+"rotation.omega" = [0.95, 1.1, 1.2]
+"numerics.cells" = [32, 48]
+[base.body]
+mu_e = 0.4
+[base.rotation]
+omega = 1.0
+[base.regolith]
+delta_deg = 10.0
+[base.initial]
+kind = "uniform"
+[base.numerics]
+cells = 32
+t_end = 3.0
+"""
+
+
+@pytest.fixture
+def sweep_file(tmp_path):
+    path = tmp_path / "sweep.toml"
+    path.write_text(SWEEP)
+    return path
+
+
+def _table(out):
+    with open(out / "sweep.csv", newline="") as stream:
+        return list(csv.DictReader(stream))
+
+
+def test_pool_and_dask_cluster_give_identical_tables_equal_to_solo_runs(sweep_file, tmp_path):
+    import distributed  # in the test extra: a missing install fails here rather than skipping
+    pool, cluster_out = tmp_path / "pool", tmp_path / "dask"
+    assert main(["sweep", str(sweep_file), "--out", str(pool), "--workers", "2"]) == 0
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False,
+                                  dashboard_address=None) as cluster:
+        assert main(["sweep", str(sweep_file), "--out", str(cluster_out), "--scheduler", cluster.scheduler_address]) == 0
+    assert (pool / "sweep.csv").read_bytes() == (cluster_out / "sweep.csv").read_bytes()
+    assert (pool / "sweep.json").read_text() == (cluster_out / "sweep.json").read_text()
+    for key in ("shed_fraction", "H_max"):
+        assert (pool / f"{key}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+    doc = json.loads((pool / "sweep.json").read_text())
+    sweep = Sweep.from_toml(sweep_file)
+    assert doc["columns"][:3] == ["point", "rotation.omega", "numerics.cells"]
+    assert doc["columns"][3:3 + len(SUMMARY_KEYS)] == list(SUMMARY_KEYS) and doc["columns"][-1] == "error"
+    assert [(r["rotation.omega"], r["numerics.cells"]) for r in doc["rows"]] == [
+        (0.95, 32), (0.95, 48), (1.1, 32), (1.1, 48), (1.2, 32), (1.2, 48)]
+    for row, point in zip(doc["rows"], sweep.points):
+        alone = solve(point.scene).summary
+        assert row["error"] is None and {k: row[k] for k in alone} == alone
+    assert any(r["shed_fraction"] > 0 for r in doc["rows"])
+
+
+def _interrupt_after(points):
+    """A progress callback that stops the sweep (as Ctrl-C would) once ``points`` are done."""
+    def progress(fraction):
+        if fraction * 6 >= points:
+            raise KeyboardInterrupt
+
+    return progress
+
+
+def _counting(monkeypatch, fail_omega=None):
+    solved = []
+
+    def counted(scenes):
+        if any(s.omega == fail_omega for s in scenes):
+            raise RuntimeError(f"no solution at omega = {fail_omega}")
+        solved.extend(scenes)
+        return solve(scenes)
+
+    monkeypatch.setattr(sweep_module, "solve", counted)
+    return solved
+
+
+def test_interrupted_sweep_resumes_skipping_finished_points(sweep_file, tmp_path, monkeypatch):
+    solved = _counting(monkeypatch)
+    sweep, out = Sweep.from_toml(sweep_file), tmp_path / "out"
+    with ThreadPoolExecutor(1) as pool, pytest.raises(KeyboardInterrupt):
+        run_sweep(sweep, out, pool, workers=6, progress=_interrupt_after(2))  # chunks of one point
+    finished = sorted((out / "points").iterdir())
+    assert 2 <= len(finished) < 6 and not (out / "sweep.csv").exists()
+    stamps = {p.name: p.stat().st_mtime_ns for p in finished}
+    solved.clear()
+    with ThreadPoolExecutor(1) as pool:
+        outcome = run_sweep(sweep, out, pool, workers=6)
+    assert outcome.ran == len(solved) == 6 - len(finished) and outcome.failed == 0
+    assert {p.name: p.stat().st_mtime_ns for p in finished} == stamps
+    assert len(_table(out)) == 6
+    solved.clear()
+    with ThreadPoolExecutor(1) as pool:
+        assert run_sweep(sweep, out, pool, workers=6).ran == 0 and solved == []
+
+
+def test_failing_point_is_recorded_and_the_others_finish(sweep_file, tmp_path, monkeypatch, capsys):
+    _counting(monkeypatch, fail_omega=1.1)
+    sweep, out = Sweep.from_toml(sweep_file), tmp_path / "out"
+    with ThreadPoolExecutor(2) as pool:
+        outcome = run_sweep(sweep, out, pool, workers=1)  # one batch per cells group
+    assert outcome.failed == 2
+    for row, point in zip(_table(out), sweep.points):
+        if point.scene.omega == 1.1:
+            assert row["error"] == "RuntimeError: no solution at omega = 1.1" and row["shed_fraction"] == ""
+        else:
+            assert row["error"] == "" and float(row["shed_fraction"]) == solve(point.scene).summary["shed_fraction"]
+    import distributed
+
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False,
+                                  dashboard_address=None) as cluster:  # in-process: the patch applies
+        assert main(["sweep", str(sweep_file), "--out", str(out), "--scheduler", cluster.scheduler_address]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "2 of 6 sweep points failed" in err[0]
+    monkeypatch.undo()
+    with ThreadPoolExecutor(2) as pool:
+        outcome = run_sweep(sweep, out, pool, workers=1)
+    assert outcome.ran == 2 and outcome.failed == 0  # failed points are retried on resume
+
+
+@pytest.mark.parametrize("edit,named", [
+    (('plot = ["shed_fraction", "H_max"]', 'plots = ["shed_fraction"]'), "plots"),
+    (('"rotation.omega"', '"rotation.omegaa"'), "rotation.omegaa"),
+    (('"rotation.omega" = [0.95, 1.1, 1.2]', '"regolith.delta_deg" = [10.0, 95.0]'), "regolith.delta_deg"),
+    (('[0.95, 1.1, 1.2]', '[]'), "rotation.omega"),
+    (('[0.95, 1.1, 1.2]', '0.95'), "rotation.omega"),
+    (('"rotation.omega"', '"omega"'), "omega"),
+    (('"numerics.cells" = [32, 48]', '"numerics.cells" = [32, 4.5]'), "numerics.cells"),
+    (('"H_max"', '"H_maxx"'), "H_maxx"),
+    (('[base.body]', '[basis.body]'), "basis"),
+])
+def test_bad_sweep_file_exits_2_with_one_line_and_writes_nothing(tmp_path, capsys, edit, named):
+    path = tmp_path / "bad.toml"
+    path.write_text(SWEEP.replace(*edit))
+    out = tmp_path / "out"
+    assert main(["sweep", str(path), "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and named in err[0] and not out.exists()
+
+
+def test_base_scene_path_is_relative_to_the_sweep_file(tmp_path):
+    head, base = SWEEP.split("[base.body]")
+    (tmp_path / "scenes").mkdir()
+    (tmp_path / "scenes" / "base.toml").write_text("[body]" + base.replace("[base.", "["))
+    (tmp_path / "sweeps").mkdir()
+    path = tmp_path / "sweeps" / "s.toml"
+    path.write_text('base = "../scenes/base.toml"\n' + head)
+    inline = Sweep.from_dict(tomllib.loads(SWEEP), tmp_path)
+    assert Sweep.from_toml(path) == inline and len(inline.points) == 6
+    dotted = SWEEP.replace('"rotation.omega"', "rotation.omega")  # TOML's own dotted keys
+    assert Sweep.from_dict(tomllib.loads(dotted), tmp_path) == inline
+
+
+def test_folder_holding_a_different_sweep_is_refused_unless_force(sweep_file, tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main(["sweep", str(sweep_file), "--out", str(out), "--workers", "1"]) == 0
+    before = (out / "sweep.csv").read_bytes()
+    sweep_file.write_text(SWEEP.replace("[0.95, 1.1, 1.2]", "[0.95, 1.1]"))
+    assert main(["sweep", str(sweep_file), "--out", str(out), "--workers", "1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "different sweep" in err[0] and "--force" in err[0]
+    assert (out / "sweep.csv").read_bytes() == before
+    assert main(["sweep", str(sweep_file), "--out", str(out), "--workers", "1", "--force"]) == 0
+    assert len(_table(out)) == 4 and len(list((out / "points").iterdir())) == 4
+
+
+def test_keys_joined_by_equals_share_their_values(tmp_path, capsys):
+    pinned = SWEEP.replace("delta_deg = 10.0", "delta_deg = 10.0\nphi_deg = 10.0")
+    linked = pinned.replace('"numerics.cells" = [32, 48]', '"regolith.delta_deg=regolith.phi_deg" = [20.0, 30.0]')
+    sweep = Sweep.from_dict(tomllib.loads(linked), tmp_path)
+    assert [(p.scene.delta_deg, p.scene.phi_deg) for p in sweep.points] == [(20.0, 20.0), (30.0, 30.0)] * 3
+    path = tmp_path / "unlinked.toml"  # δ alone past the pinned φ breaks φ ≥ δ
+    path.write_text(pinned.replace('"numerics.cells" = [32, 48]', '"regolith.delta_deg" = [20.0]'))
+    assert main(["sweep", str(path), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "regolith.phi_deg" in err[0]
