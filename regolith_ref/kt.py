@@ -13,7 +13,8 @@ speeds). The flux depends on ν through g, b₁: it is evaluated with the face g
 The state is carried as (q₁, m) with m = q₂ − εωq₁² (derivation/balance.py): dm/dt follows from
 dq₁/dt and dq₂/dt by the chain rule, and rest is m = 0 exactly. At a face beside a resting cell
 (m = 0) there is no numerical diffusion: a moving neighbour's flux enters it upwind, and nothing
-leaves it, so a static deposit neither erodes nor leaks films; it loses mass only once it yields. Friction is not in this operator: it is
+leaves it, so a static deposit neither erodes nor leaks films; it loses mass only once it yields.
+A dry cell beside a moving one is a wet/dry front and keeps the full central flux. Friction is not in this operator: it is
 returned as its bound f = q₁|ψ| tan δ for the clamp in ``friction``.
 """
 
@@ -103,9 +104,15 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None):
         # cell it carries the moving side's own flux if that flows into the resting cell (upwind),
         # else nothing. A deposit thus loses mass only once it yields (m ≠ 0). Across a closed
         # face each cell feels its own side's pressure, so a dry cell beside a deposit is not pushed.
-        into_l = rest & ~rest_r & (f1_r < 0.0)  # the moving right cell flows into the resting left one
-        into_r = rest_r & ~rest & (f1_l > 0.0)
-        closed = (rest | rest_r) & ~into_l & ~into_r
+        # A dry cell (q₁ < q₁,tol) beside a moving one is a wet/dry front, not a deposit: the face
+        # keeps the full central flux, so the front cell gets mass with its momentum and its
+        # velocity stays bounded by the local speeds (upwind transport alone would hand it the
+        # mover's pressure with almost no mass: ū → ∞ and Δt collapses).
+        dry = q1 < q1_tol
+        front = (dry & ~rest_r) | (~rest & ahead(dry))
+        into_l = rest & ~rest_r & (f1_r < 0.0) & ~front  # the moving right cell flows into the resting left one
+        into_r = rest_r & ~rest & (f1_l > 0.0) & ~front
+        closed = (rest | rest_r) & ~into_l & ~into_r & ~front
         H1 = np.where(closed, 0.0, np.where(into_l, f1_r, np.where(into_r, f1_l, H1)))
         H2 = np.where(into_l, f2_r, np.where(into_r, f2_l, H2))
         H2_out = np.where(closed, p_l, H2)  # the flux cell j sees at its right face

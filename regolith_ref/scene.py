@@ -7,6 +7,8 @@ Every error names the key and its allowed range, as ``SceneError``.
 
 from dataclasses import dataclass, field, fields, replace
 import math
+
+import numpy as np
 import tomllib
 
 from regolith_ref.body import MU_E_MAX, MU_E_MIN
@@ -165,6 +167,10 @@ def _validate(scene):
         _number("initial.base", init.base, 0.0, math.inf)
         if init.amplitude + init.base <= 0.0:
             raise SceneError("initial.amplitude + initial.base must be > 0 (the layer would be empty)")
+        if init.base == 0.0 and isinstance(scene.cells, int) and scene.cells >= 8 and not _dune_reaches_a_cell(scene):
+            dnu = 2 * math.pi / scene.cells  # at width ≥ Δν/60 the nearest centre is ≤ 30 widths away
+            raise SceneError(f"initial.width must be >= {dnu / 60:.3g} (Δν/60) when initial.base = 0: on "
+                             f"numerics.cells = {scene.cells} the dune misses every cell centre (got {init.width!r})")
     else:
         raise SceneError(f"initial.kind must be \"uniform\" or \"dune\" (got {init.kind!r})")
     if isinstance(scene.cells, bool) or not isinstance(scene.cells, int) or not 8 <= scene.cells <= 2**20:
@@ -186,6 +192,14 @@ def _validate(scene):
         _number("output.times", t, 0.0, scene.t_end)
     if list(times) != sorted(set(times)):
         raise SceneError("output.times must be strictly increasing")
+
+
+def _dune_reaches_a_cell(scene):
+    """Whether the dune, sampled at the cell centres, holds any mass (a too-narrow one underflows)."""
+    from regolith_ref.initial import vertical_extent
+
+    nu = (np.arange(scene.cells) + 0.5) * (2 * math.pi / scene.cells)
+    return bool(np.any(vertical_extent(scene, nu) > 0.0))
 
 
 SCENE_FIELDS = tuple(f.name for f in fields(Scene))

@@ -65,6 +65,8 @@ class _Run:
         q1, m = zip(*(make_initial_state(s, self.grid, b, state) for b, (s, state) in enumerate(zip(scenes, states))))
         self.q1, self.m = np.stack(q1), np.stack(m)
         self.mass_initial = self.q1.sum(axis=-1) * self.grid.dnu
+        if not np.all(self.mass_initial > 0.0):
+            raise ValueError("initial_state: the layer holds no mass (h = 0 in every cell)")
         self.q1_tol = DRY_FRACTION * np.maximum(self.q1.mean(axis=-1, keepdims=True), 1e-300)
         B = len(scenes)
         self.t = np.zeros(B)

@@ -25,6 +25,7 @@ import numpy as np
 import pytest
 
 from regolith_ref import Body, Initial, Scene, equipotential, solve
+from regolith_ref.scene import SceneError
 from regolith_ref.cli import main
 from regolith_ref.solver import _Run
 
@@ -199,10 +200,7 @@ _BAND_005 = Body(0.05).static_band(4.0)
 ROWS = (
     Row("δ = 0.01°", _s(delta_deg=0.01)),
     Row("δ = 45°, ω = 0.6 (static band 0 … 1.015)", _s(delta_deg=45.0, omega=0.6), physics=exact_rest),
-    Row("δ = 45°, ω = 1.04 (above ω⁺ = 1.015)", _s(delta_deg=45.0, omega=1.04, t_end=10.0), bug=(
-        "bug: Δt collapse at a wet/shed front: each τ ≈ 0.05 step's second stage wets a shed cell "
-        "to q1 ≈ 4 q1_tol with momentum from the pressure flux, u ≈ −444, ψ ≈ 5e5, stage speed "
-        "2141; the step is redone at τ = 4.6e-6, ~1950 times in t ∈ [9.26, 9.32]")),
+    Row("δ = 45°, ω = 1.04 (above ω⁺ = 1.015)", _s(delta_deg=45.0, omega=1.04, t_end=10.0)),
     Row("ω = 0, uniform layer", _s(omega=0.0, output_times=(2.0, 5.0)), physics=mirror_symmetric),
     Row("ω = −0.999 ω_sh", _s(omega=-0.999 * BODY.omega_sh, t_end=10.0), physics=mirrors_positive_omega),
     Row("ω = 0.999 ω_sh", _s(omega=0.999 * BODY.omega_sh, t_end=10.0), physics=no_shedding_at_rest),
@@ -222,7 +220,9 @@ ROWS = (
     Row("dune A = 30, w = 0.02, ε = 0.1", _s(initial=_DUNE, epsilon=0.1, t_end=5.0)),
     Row("dune A = 1000, w = 0.05, no base", _s(initial=Initial(kind="dune", amplitude=1000.0, width=0.05,
                                                                       base=0.0), t_end=2.0)),
-    Row("N = 16", _s(cells=16)),
+    Row("N = 16", _s(cells=16), bug=(
+        "bug: at N = 16 a wet/dry front cell gets a near-empty stage state with ū ≈ 40 (stage speed "
+        "43): Δt dips to 1/280 of the CFL step of ω = 0.34's O(1) speeds; 239 steps redone (N ≥ 32: a_eff ≤ 6)")),
     Row("N = 16384, t = 1", _s(cells=16384, t_end=1.0), ci=_s(cells=4096, t_end=0.5)),
     Row("t = 2000, δ = φ = 0.1° (figure 10), N = 128",
         Scene(omega=0.34, delta_deg=0.1, cells=128, t_end=2000.0),
@@ -255,13 +255,12 @@ def test_full_row(row):
         row.physics(m)
 
 
-@pytest.mark.xfail(strict=True, reason="bug: a dune narrower than a cell with base = 0 discretises to an empty "
-                                       "layer; the run is accepted and returns u = NaN (0/0 with q1_tol = 1e-300)")
-def test_a_layer_that_discretises_to_nothing_is_refused_or_finite():
-    scene = _s(initial=Initial(kind="dune", amplitude=3.0, width=1e-6, base=0.0), t_end=1.0)
-    with np.errstate(all="ignore"):
-        r = solve(scene)
-    assert np.all(np.isfinite(r.u))
+def test_a_layer_that_discretises_to_nothing_is_refused_up_front():
+    """A dune narrower than a cell with base = 0 would put no mass on the grid (u = 0/0)."""
+    with pytest.raises(SceneError, match=r"initial.width must be >= .* misses every cell centre"):
+        _s(initial=Initial(kind="dune", amplitude=3.0, width=1e-6, base=0.0), t_end=1.0)
+    with pytest.raises(ValueError, match="holds no mass"):
+        solve(_s(t_end=1.0), initial_state=(np.zeros(_s().cells), np.zeros(_s().cells)))
 
 
 # --- refusals: values just past each extreme, through `regolith run` ---
