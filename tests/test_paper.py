@@ -1,0 +1,125 @@
+"""The paper's statements about figures 11–18 (reports/paper_claims.py) on CI-sized scenes.
+
+Each scene of scenes/ runs at N = 256 (the report uses 1024, sweeps 512). A claim we reproduce
+is asserted to hold; a claim we do not reproduce is pinned to the behaviour we measure, with
+the reason in reports/paper.md. Verdicts can depend on N: the
+report's N = 1024 table is the reference.
+"""
+
+import math
+import pathlib
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "reports"))
+
+import paper_claims as claims  # noqa: E402
+from regolith_ref import Body, Scene, solve  # noqa: E402
+
+PI = math.pi
+OMEGA_SH = Body(0.4).omega_sh
+CELLS = 256
+
+
+def scene(name, cells=CELLS, **changes):
+    return Scene.from_toml(ROOT / "scenes" / f"{name}.toml").replace(cells=cells, **changes)
+
+
+def friction(s, delta):
+    return s.replace(delta_deg=delta, phi_deg=delta)
+
+
+def dune_at(s, nu0):
+    return s.replace(initial=type(s.initial)(**{**s.initial.__dict__, "nu0": nu0}))
+
+
+# Claims that we do not reproduce at N = 256, with why (reports/paper.md has the N = 1024 verdicts).
+DIFFERS = {
+    "so the prograde side of the final dune holds more mass":
+        "the faster prograde front overshoots π/2 and comes to rest on the retrograde side",
+    "the δ = 4° deposit piles higher than δ = 2° or 0°":
+        "the δ = 2° layer is still sloshing at t_end and its crest is taller",
+    "at ω = 0.99 the dune sits at ν > π":
+        "the crest shift is a few cells: at N = 256 it lands on the other side of π",
+    "at ω = 1.04 the dune shifts back to the major axis":
+        "measured against the 0.99 shift, which N = 256 does not resolve",
+    "a dune forms at the major axis only from the ν0 = π/4 dune":
+        "at δ = 30° the 3π/4 dune stops before shedding and leaves a dune near ν = π",
+}
+
+
+def check(verdicts):
+    """Each verdict is as we measured it: holds, unless listed in DIFFERS."""
+    for v in verdicts:
+        assert v.holds == (v.claim not in DIFFERS), v
+
+
+def holds(verdicts):
+    return {v.claim: v.holds for v in verdicts}
+
+
+def test_fig11a_minor_axis_dune_higher_fronts_on_the_prograde_side():
+    check(claims.fig11a(solve(scene("fig11a", t_end=40.0))))
+
+
+def test_fig11b_friction_sequence():
+    deltas = (2.0, 4.0, 8.0, 12.0, 15.0)
+    by_delta = dict(zip(deltas, solve([friction(scene("fig11b", t_end=60.0), d) for d in deltas])))
+    check(claims.fig11b(by_delta))
+
+
+def test_fig12b_dune_shift_and_no_dune_beyond_omega_sh():
+    omegas = (0.8, 0.9, 0.99, 1.02, 1.04, 1.05, 1.07, 1.08)
+    by_omega = dict(zip(omegas, solve([scene("fig12b", t_end=40.0).replace(omega=w) for w in omegas])))
+    check(claims.fig12b(by_omega, OMEGA_SH))
+
+
+def test_fig13_shed_fraction_grows_with_omega_and_falls_with_delta():
+    deltas, omegas = (10.0, 30.0), (0.9, 1.03, 1.09)
+    points = [(d, w) for d in deltas for w in omegas]
+    results = solve([friction(scene("fig13a", t_end=40.0), d).replace(omega=w) for d, w in points])
+    table = {p: (r.summary["shed_fraction"], getattr(claims.major_axis_dune(r), "height", None))
+             for p, r in zip(points, results)}
+    got = holds(claims.fig13(table, OMEGA_SH))
+    assert got["the shed fraction grows with ω (every δ)"]
+    assert got["shedding falls as δ rises"]
+    assert got["not all mass is shed even for ω > ω_sh"]
+    assert got["no dune survives at the major axis for ω > ω_sh"]
+
+
+def test_fig14a_three_dunes_in_the_deceleration_zones():
+    check(claims.fig14a(solve(scene("fig14a", t_end=60.0))))
+
+
+def test_fig15b_secondary_dunes_on_both_sides():
+    """Differs from the paper: our prograde flow reaches ν = π before all of it sheds, and
+    leaves a secondary dune there as well as the retrograde one near ν = 0."""
+    main, retro, pro = claims.secondary_dunes(solve(scene("fig15b", t_end=20.0)), PI / 2)
+    assert retro and pro
+    assert abs(claims.arc_distance(pro[0].nu, PI)) < 0.3
+
+
+def test_fig16_quarter_and_three_quarter_dunes_differ():
+    cases = [(n, d) for n in (PI / 4, 3 * PI / 4) for d in (10.0, 30.0)]
+    by_case = dict(zip(cases, solve([friction(dune_at(scene("fig16"), n), d) for n, d in cases])))
+    check(claims.fig16(by_case))
+
+
+def test_fig17_translation_pre_critical_two_dunes_post_critical():
+    for name, checker in (("fig17a", claims.fig17a), ("fig17b", claims.fig17b)):
+        check(checker(solve(scene(name, t_end=30.0))))
+
+
+def test_fig18a_three_quarter_dune_sheds_most():
+    nus, omegas = (PI / 4, PI / 2, 3 * PI / 4, PI), (1.0,)
+    points = [(n, w) for n in nus for w in omegas]
+    results = solve([dune_at(scene("fig18a", t_end=30.0), n).replace(omega=w) for n, w in points])
+    table = {p: r.summary["shed_fraction"] for p, r in zip(points, results)}
+    minor = {w: claims.retained(r, PI / 2) for (n, w), r in zip(points, results) if n == PI / 2}
+    check(claims.fig18a(table, OMEGA_SH, minor))
+
+
+def test_fig18b_overshoot_and_prograde_shedding():
+    check(claims.fig18b(solve(scene("fig18b", t_end=10.0))))
