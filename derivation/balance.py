@@ -218,6 +218,34 @@ velocity_desingularised = sp.sqrt(2) * Q1 * M / (SQRT * sp.sqrt(Q1**4 + sp.Max(Q
 assert sp.simplify(velocity_desingularised.subs(TOL, 0).subs(sp.Max(Q1**4, 0), Q1**4) - u_of_m) == 0
 
 # %% [markdown]
+# ## The mixture in the solver's variables (§5)
+# The solver carries Φ̄ = q₃/q₁ at faces and has the mass flux F₁ = m/g there, so (5.6) is
+# F₃ = F₁ Φ̄(1 − (1 − η)(1 − Φ̄)): written so that Φ̄ = 1 or η = 1 gives the factor 1 exactly
+# (a layer of small grains, or plug flow, moves with the bulk to the last bit). The big grains
+# (μ > hΦ̄) carry the rest, F₁(1 − Φ̄)(1 + (1 − η)Φ̄): their mean speed is the bulk speed times
+# 1 + (1 − η)Φ̄ ≥ 1, the small grains' η + (1 − η)Φ̄ ≤ 1. Because F₁, F₂ do not depend on q₃ the
+# 3 × 3 Jacobian is block triangular: its third eigenvalue ∂F₃/∂q₃ is the bulk speed times
+# η + 2(1 − η)Φ̄, never above the big grains' factor. So a local speed that bounds both species'
+# speeds bounds every eigenvalue, and the KT flux with it keeps 0 ≤ q₃ ≤ q₁.
+
+# %%
+F1_face = sp.Symbol("F1", real=True)
+small_flux_m = flux_mass_m * Phi * (1 - (1 - eta) * (1 - Phi))
+on_mixture = {Phi: Q3 / Q1, M: Q2 - eps * omega * Q1**2}
+assert sp.simplify(small_flux_m.subs(on_mixture) - printed_56) == 0, "(5.6) in (q₁, m, Φ̄)"
+big_transport = sp.integrate(ub * (eta + 2 * (1 - eta) * depth / hh), (depth, hh * Phi, hh))
+big_speed_factor = 1 + (1 - eta) * Phi
+small_speed_factor = eta + (1 - eta) * Phi
+assert sp.simplify(big_transport - ub * hh * (1 - Phi) * big_speed_factor) == 0
+assert sp.simplify(transport - ub * hh * Phi * small_speed_factor) == 0
+assert sp.simplify(transport + big_transport - ub * hh) == 0, "the species' fluxes add up to the bulk's"
+J3 = sp.Matrix([F1s, F2s, printed_56]).jacobian([Q1, Q2, Q3])
+assert J3[0, 2] == 0 and J3[1, 2] == 0, "block triangular: the bulk does not feel q₃"
+lambda_3 = sp.cancel(J3[2, 2] / (F1s / Q1)).subs(Q3, Phi * Q1)  # over the bulk speed F₁/q₁
+assert sp.simplify(lambda_3 - (eta + 2 * (1 - eta) * Phi)) == 0
+assert sp.expand(big_speed_factor - lambda_3 - (1 - eta) * (1 - Phi)) == 0  # ≥ 0 on [0, 1]²
+
+# %% [markdown]
 # ## Fused kernels: one call per face state and per cell
 # The solver's cost at N ~ 10³ is NumPy's per-call overhead, so the pieces above are fused into
 # one kernel for a face state and one for a cell, with common subexpressions shared (g = √g²,
@@ -284,6 +312,10 @@ EXPORTS = [
     ("equipotential_depth", h_eq, (nu, mu_e, omega, eps, C_eq, A1, A2, A2_minus_A1, omega_th_sq),
      "Closed-form solution of the equipotential equation (4.4); C fixes the mass."),
     ("mixture_flux", printed_56, (Q1, Q2, Q3, GG, eps, omega, eta), "Small-grain flux of (5.6)."),
+    ("small_flux", small_flux_m.subs(M, GG * F1_face), (Phi, F1_face, eta),
+     "Small-grain flux (5.6) from the face's mass flux F₁ = m/g and Φ̄: F₁Φ̄(1 − (1 − η)(1 − Φ̄))."),
+    ("big_speed_factor", big_speed_factor, (Phi, eta),
+     "Mean speed of the big grains over the bulk's, 1 + (1 − η)Φ̄ (inverse grading (5.5)): bounds every speed of §5."),
     ("flux_mass_m", flux_mass_m, (M, GG), "Mass flux of (4.2) in the relative momentum, m/g."),
     ("flux_transport_m", flux_transport_m, (U, M, Q1, SQRT, eps, omega),
      "Transport part of the momentum flux of (4.3), ū₂(m + εωq₁²)/√g."),

@@ -16,12 +16,16 @@ dq₁/dt and dq₂/dt by the chain rule, and rest is m = 0 exactly. At a face be
 leaves it, so a static deposit neither erodes nor leaks films; it loses mass only once it yields.
 A dry cell beside a moving one is a wet/dry front and keeps the full central flux. Friction is not in this operator: it is
 returned as its bound f = q₁|ψ| tan δ for the clamp in ``friction``.
+
+A binary mixture (§5) adds the small-grain mass q₃ through the same faces and rules; its
+reconstruction and the species' speeds are in ``mixture``.
 """
 
 from dataclasses import dataclass
 
 import numpy as np
 
+from regolith_ref import mixture
 from regolith_ref._generated import balance
 
 
@@ -33,6 +37,7 @@ class Tendencies:
     speed: np.ndarray  # (B, 1) max local speed a over the faces
     u: np.ndarray  # cell velocity ū₂
     psi: np.ndarray  # cell ψ
+    L3: np.ndarray | None = None  # dq₃/dt of a mixture
 
 
 def _minmod3(a, b, c):
@@ -72,8 +77,9 @@ def _earth_pressure(grid, du):
     return np.where(du >= 0.0, grid.k_active, grid.k_passive)
 
 
-def tendencies(q1, m, grid, numerics, q1_tol, source=None):
-    """The semi-discrete right-hand sides at (q₁, m); ``source`` = (s₁, s₂) added to (4.2)–(4.3)."""
+def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
+    """The semi-discrete right-hand sides at (q₁, m), and of q₃ (5.6) for a mixture with
+    profile parameter ``eta``; ``source`` = (s₁, s₂[, s₃]) added to (4.2)–(4.3)[, (5.6)]."""
     limiter, theta = numerics
     eps, omega = grid.epsilon, grid.omega
     rest = m == 0.0
@@ -93,6 +99,12 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None):
     (q1_l, q1_r), (m_l, m_r) = q1_f, m_f
     (f1_l, f1_r), (f2_l, f2_r), (p_l, p_r) = f1, f2, p
     a = np.maximum(a_f[0], a_f[1])
+    if q3 is not None:
+        phi = mixture.small_fraction(q1, q3)
+        phi_minus, phi_plus = mixture.face_fractions(phi, slopes(phi, limiter, theta), behind(q1_f[1]), q1_f[0])
+        (q3_l, q3_r), f3, factor = mixture.face_fluxes(np.stack((phi_plus, ahead(phi_minus))), q1_f, f1, eta)
+        a = a * np.maximum(factor[0], factor[1])
+        H3 = central_flux(f3[0], f3[1], q3_l, q3_r, a)
     H1 = central_flux(f1_l, f1_r, q1_l, q1_r, a)
     # The momentum diffusion acts on m, not q₂ = m + εωq₁²: the εωq₁² background of a layer at
     # rest is not a jump to be smoothed, and diffusing it would push a resting layer.
@@ -114,6 +126,8 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None):
         into_r = rest_r & ~rest & (f1_l > 0.0) & ~front
         closed = (rest | rest_r) & ~into_l & ~into_r & ~front
         H1 = np.where(closed, 0.0, np.where(into_l, f1_r, np.where(into_r, f1_l, H1)))
+        if q3 is not None:
+            H3 = np.where(closed, 0.0, np.where(into_l, f3[1], np.where(into_r, f3[0], H3)))
         H2 = np.where(into_l, f2_r, np.where(into_r, f2_l, H2))
         H2_out = np.where(closed, p_l, H2)  # the flux cell j sees at its right face
         H2_in = np.where(closed, p_r, H2)  # the flux cell j + 1 sees at its left face
@@ -129,4 +143,9 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None):
         L1 = L1 + source[0]
         L2 = L2 + source[1]
     R = balance.momentum_tendency(L1, L2, q1, eps, omega)
-    return Tendencies(L1=L1, R=R, friction=friction, speed=speed, u=u, psi=psi)
+    L3 = None
+    if q3 is not None:
+        L3 = -(H3 - behind(H3)) / grid.dnu
+        if source is not None and len(source) > 2:
+            L3 = L3 + source[2]
+    return Tendencies(L1=L1, R=R, friction=friction, speed=speed, u=u, psi=psi, L3=L3)

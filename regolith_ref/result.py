@@ -15,7 +15,8 @@ SUMMARY_KEYS = ("mass_initial", "mass_final", "mass_shed", "shed_fraction", "t_f
 
 @dataclass(frozen=True)
 class Result:
-    """Snapshots (T, N) of h, ū₂ (= ``u``), H = √g h (2.20), q₁, q₂ at times ``t``, and the summary."""
+    """Snapshots (T, N) of h, ū₂ (= ``u``), H = √g h (2.20), q₁, q₂ at times ``t``, and the summary;
+    for a binary mixture (§5) also the small-grain fraction Φ̄ (= ``phi``, None otherwise)."""
 
     scene: object
     nu: np.ndarray
@@ -27,11 +28,12 @@ class Result:
     q2: np.ndarray
     summary: dict
     shed: dict = field(default_factory=dict)
+    phi: np.ndarray | None = None
 
     def arrays(self):
         """What ``result.npz`` holds."""
         return {"nu": self.nu, "t": self.t, "H": self.H, "h": self.h, "u": self.u, "q1": self.q1,
-                "q2": self.q2, **self.shed}
+                "q2": self.q2, **self.shed, **({"phi": self.phi} if self.phi is not None else {})}
 
 
 def _atomic_write(path, write):

@@ -1,7 +1,8 @@
 """A scene: one body, one rotation rate, one regolith, one initial layer, one set of numerics.
 
 Immutable and validated on construction; ``Scene.from_toml``/``Scene.from_dict`` read the
-scene-file contract (tables ``body, rotation, regolith, initial, numerics, physics, output``).
+scene-file contract (tables ``body, rotation, regolith, initial, numerics, physics, output`` and,
+for a binary mixture (§5), ``mixture``).
 Every error names the key and its allowed range, as ``SceneError``.
 """
 
@@ -34,6 +35,15 @@ class Initial:
 
 
 @dataclass(frozen=True)
+class Mixture:
+    """A binary mixture (§5): the initial layer's small-grain fraction Φ̄ and the velocity-profile
+    parameter η of (5.6) (η = 1 plug flow, η = 0 linear shear without basal slip)."""
+
+    small_fraction: float
+    eta: float
+
+
+@dataclass(frozen=True)
 class Scene:
     """All a run needs; the defaults are the paper's body and regolith (§4.1)."""
 
@@ -54,6 +64,7 @@ class Scene:
     pressure: bool = True
     shedding: bool = True
     output_times: tuple = ()
+    mixture: Mixture | None = None
 
     def __post_init__(self):
         _validate(self)
@@ -103,6 +114,10 @@ class Scene:
             if table == "initial":
                 values["initial"] = _initial(entries)
                 continue
+            if table == "mixture":
+                if table in mapping:
+                    values["mixture"] = _mixture(entries)
+                continue
             for key, name in keys.items():
                 if key in entries:
                     values[name] = entries[key]
@@ -120,6 +135,7 @@ _TABLES = {
     "physics": {"coriolis": "coriolis", "curvature": "curvature", "pressure": "pressure",
                 "shedding": "shedding"},
     "output": {"times": "output_times"},
+    "mixture": {"small_fraction": "small_fraction", "eta": "eta"},
 }
 _KEY = {name: f"{table}.{key}" for table, keys in _TABLES.items() for key, name in keys.items()}
 
@@ -134,6 +150,13 @@ def _initial(entries):
         raise SceneError(f"initial.{sorted(extra)[0]} does not apply to kind = {kind!r}: "
                          f"allowed keys are {', '.join(sorted(allowed))}")
     return Initial(**entries)
+
+
+def _mixture(entries):
+    for key in ("small_fraction", "eta"):
+        if key not in entries:
+            raise SceneError(f"mixture.{key} is required in [mixture] (a number in [0, 1])")
+    return Mixture(**entries)
 
 
 def _number(key, value, lo, hi, *, lo_open=False, hi_open=False):
@@ -192,6 +215,11 @@ def _validate(scene):
         _number("output.times", t, 0.0, scene.t_end)
     if list(times) != sorted(set(times)):
         raise SceneError("output.times must be strictly increasing")
+    if scene.mixture is not None:
+        if not isinstance(scene.mixture, Mixture):
+            raise SceneError("mixture must be a Mixture")
+        _number("mixture.small_fraction", scene.mixture.small_fraction, 0.0, 1.0)
+        _number("mixture.eta", scene.mixture.eta, 0.0, 1.0)
 
 
 def _dune_reaches_a_cell(scene):

@@ -1,6 +1,8 @@
 """Grain shedding (§3.1, §3.3): where the basal pressure would be negative, ψ ≥ 0 with h > 0,
 the grains of that cell leave the body for good. The ledger keeps every loss: when, where (ν),
 how much mass (Σ q₁Δν) and the velocity it left with (ū₂ > 0 prograde, < 0 retrograde).
+A cell of a binary mixture (§5) sheds both species in its own proportions; the ledger of a
+mixture scene also keeps the small grains' part (Σ q₃Δν), the rest being big grains.
 """
 
 from dataclasses import dataclass, field
@@ -14,9 +16,14 @@ class Ledger:
     nu: list = field(default_factory=list)
     mass: list = field(default_factory=list)
     u: list = field(default_factory=list)
+    small: list | None = None  # a list for a mixture scene
 
     def arrays(self):
-        return {f"shed_{name}": np.asarray(getattr(self, name), float) for name in ("t", "nu", "mass", "u")}
+        names = ("t", "nu", "mass", "u") + (("small",) if self.small is not None else ())
+        return {f"shed_{name}": np.asarray(getattr(self, name), float) for name in names}
+
+    def total_small(self):
+        return float(np.sum(np.asarray(self.small, float)))
 
     def total(self, sign=0):
         mass, u = np.asarray(self.mass, float), np.asarray(self.u, float)
@@ -27,8 +34,9 @@ class Ledger:
         return float(np.sum(mass))
 
 
-def shed(q1, m, psi, u, enabled, ledgers, t, nu, dnu):
-    """Remove the cells that lost contact; record them in each scene's ledger. In place."""
+def shed(q1, m, psi, u, enabled, ledgers, t, nu, dnu, q3=None):
+    """Remove the cells that lost contact (with their small grains q₃ of a mixture); record them
+    in each scene's ledger. In place."""
     lost = enabled & (psi >= 0.0) & (q1 > 0.0)
     if not lost.any():
         return
@@ -38,5 +46,9 @@ def shed(q1, m, psi, u, enabled, ledgers, t, nu, dnu):
         ledger.nu.append(float(nu[j]))
         ledger.mass.append(float(q1[b, j] * dnu))
         ledger.u.append(float(u[b, j]))
+        if ledger.small is not None:
+            ledger.small.append(float(q3[b, j] * dnu))
     q1[lost] = 0.0
     m[lost] = 0.0
+    if q3 is not None:
+        q3[lost] = 0.0

@@ -10,6 +10,9 @@ run alone. One step (for every active scene):
    after it. A step whose later stages' speeds break τa ≤ Δν/2 is rejected and redone;
 3. cells thinner than the dry tolerance lose their momentum; cells with ψ ≥ 0 shed (``shedding``).
 
+A binary mixture (§5) also carries the small-grain mass q₃ (``mixture``), advanced by the same
+stages; batches without one carry nothing extra.
+
 A scene stops early when every cell rests (m = 0) and every cell's driving force is within its
 friction bound: the state is then a fixed point of the scheme, so nothing changes afterwards.
 """
@@ -18,6 +21,7 @@ import math
 
 import numpy as np
 
+from regolith_ref import mixture
 from regolith_ref._generated import balance
 from regolith_ref.friction import clamp
 from regolith_ref.grid import build_grid
@@ -38,7 +42,8 @@ def solve(scene, source=None, initial_state=None, progress=None):
     """Run one scene (→ Result) or a list of scenes sharing ``cells`` (→ list of Results).
 
     ``source(nu, t) -> (s1, s2)`` adds arrays to the right-hand sides of the q₁ and q₂
-    equations; ``initial_state = (h, u)`` (or a list of them for a batch) replaces ``[initial]``;
+    equations (``(s1, s2, s3)`` also to q₃'s of a mixture); ``initial_state = (h, u)``, or
+    ``(h, u, phi)`` for a mixture, (or a list of them for a batch) replaces ``[initial]``;
     ``progress(fraction)`` is called as the run advances.
     """
     single = isinstance(scene, Scene)
@@ -62,9 +67,14 @@ class _Run:
         limiter, theta, integrator = scenes[0].limiter, scenes[0].theta, scenes[0].integrator
         self.numerics = (limiter, theta)
         self.weights = SSP[integrator]
-        q1, m = zip(*(make_initial_state(s, self.grid, b, state) for b, (s, state) in enumerate(zip(scenes, states))))
+        q1, m = zip(*(make_initial_state(s, self.grid, b, mixture.bulk_state(state))
+                      for b, (s, state) in enumerate(zip(scenes, states))))
         self.q1, self.m = np.stack(q1), np.stack(m)
         self.mass_initial = self.q1.sum(axis=-1) * self.grid.dnu
+        self.q3, self.eta = mixture.initial_small_mass(scenes, self.q1, states)
+        if self.q3 is not None:
+            self.small_initial = self.q3.sum(axis=-1) * self.grid.dnu
+            self.big_initial = (self.q1 - self.q3).sum(axis=-1) * self.grid.dnu
         if not np.all(self.mass_initial > 0.0):
             raise ValueError("initial_state: the layer holds no mass (h = 0 in every cell)")
         self.q1_tol = DRY_FRACTION * np.maximum(self.q1.mean(axis=-1, keepdims=True), 1e-300)
@@ -74,26 +84,26 @@ class _Run:
         self.times = [s.times for s in scenes]
         self.next_out = np.zeros(B, int)
         self.snapshots = [[] for _ in scenes]
-        self.ledgers = [Ledger() for _ in scenes]
+        self.ledgers = [Ledger() if s.mixture is None else Ledger(small=[]) for s in scenes]
         self.active = np.ones(B, bool)
         self.stopped = np.zeros(B, bool)
         self.t_final = np.zeros(B)
         self.steps = np.zeros(B, int)
         self.rejected = np.zeros(B, int)
 
-    def _tendencies(self, q1, m, t):
+    def _tendencies(self, q1, m, t, q3=None):
         source = None
         if self.source is not None:
-            s1, s2 = zip(*(self.source(self.grid.nu, float(tb)) for tb in t))
-            source = (np.asarray(s1, float).reshape(q1.shape), np.asarray(s2, float).reshape(q1.shape))
-        return tendencies(q1, m, self.grid, self.numerics, self.q1_tol, source)
+            parts = zip(*(self.source(self.grid.nu, float(tb)) for tb in t))
+            source = tuple(np.asarray(s, float).reshape(q1.shape) for s in parts)
+        return tendencies(q1, m, self.grid, self.numerics, self.q1_tol, source, q3, self.eta)
 
     def run(self):
         u, psi = self._cell_pressure()
-        shed(self.q1, self.m, psi, u, self.grid.shedding, self.ledgers, self.t, self.grid.nu, self.grid.dnu)
+        shed(self.q1, self.m, psi, u, self.grid.shedding, self.ledgers, self.t, self.grid.nu, self.grid.dnu, self.q3)
         self._record()
         while self.active.any():
-            tend = self._tendencies(self.q1, self.m, self.t)
+            tend = self._tendencies(self.q1, self.m, self.t, self.q3)
             at_rest = self._at_rest(tend)
             self._stop(self.active & at_rest)
             if not self.active.any():
@@ -121,7 +131,7 @@ class _Run:
         """One SSP-RK step of every active scene, redone with a smaller τ where a stage breaks the CFL bound."""
         active = self.active
         while True:
-            q1, m, stage_speed = self._stages(tend, tau)
+            q1, m, q3, stage_speed = self._stages(tend, tau)
             limit = POSITIVITY_CFL * self.grid.dnu
             broken = active & (tau * stage_speed > limit * (1 + 1e-12))
             if not broken.any():
@@ -131,11 +141,14 @@ class _Run:
         live = active[:, None]
         self.q1 = np.where(live, q1, self.q1)
         self.m = np.where(live, m, self.m)
+        if q3 is not None:
+            self.q3 = np.where(live, q3, self.q3)
         reached = active & (tau >= self._target() - self.t)
         self.t = np.where(active, np.where(reached, self._target(), self.t + tau), self.t)
         self.steps += active
         u, psi = self._cell_pressure()
-        shed(self.q1, self.m, psi, u, self.grid.shedding & live, self.ledgers, self.t, self.grid.nu, self.grid.dnu)
+        shed(self.q1, self.m, psi, u, self.grid.shedding & live, self.ledgers, self.t, self.grid.nu, self.grid.dnu,
+             self.q3)
 
     def _cell_pressure(self):
         grid = self.grid
@@ -148,18 +161,20 @@ class _Run:
 
     def _stages(self, tend, tau):
         tau_col = tau[:, None]
-        q1_0, m_0 = self.q1, self.m
-        q1, m = q1_0, m_0
+        q1_0, m_0, q3_0 = self.q1, self.m, self.q3
+        q1, m, q3 = q1_0, m_0, q3_0
         stage_speed = np.zeros(len(self.scenes))
         for i, a in enumerate(self.weights):
             if i > 0:
-                tend = self._tendencies(q1, m, self.t + tau * _stage_time(self.weights, i))
+                tend = self._tendencies(q1, m, self.t + tau * _stage_time(self.weights, i), q3)
                 stage_speed = np.maximum(stage_speed, tend.speed[:, 0])
             q1_euler = q1 + tau_col * tend.L1
             m_euler, stopped = clamp(m + tau_col * tend.R, tau_col * tend.friction)
             q1 = a * q1_0 + (1.0 - a) * q1_euler
             m = self._desingularise(q1, np.where(stopped, 0.0, a * m_0 + (1.0 - a) * m_euler))
-        return q1, m, stage_speed
+            if q3 is not None:
+                q3 = a * q3_0 + (1.0 - a) * (q3 + tau_col * tend.L3)
+        return q1, m, q3, stage_speed
 
     def _desingularise(self, q1, m):
         """Dry cells (q₁ < q₁,tol) carry no momentum: numerical fluxes cannot hand a near-empty
@@ -171,14 +186,14 @@ class _Run:
         for b in np.nonzero(self.active)[0]:
             times = self.times[b]
             while self.next_out[b] < len(times) and self.t[b] >= times[self.next_out[b]]:
-                self.snapshots[b].append((times[self.next_out[b]], self.q1[b].copy(), self.m[b].copy()))
+                self.snapshots[b].append((times[self.next_out[b]], self.q1[b].copy(), self.m[b].copy(), self._q3(b)))
                 self.next_out[b] += 1
             if self.next_out[b] == len(times):
                 self.active[b] = False
                 self.t_final[b] = self.t[b]
         ended = ~self.active & ~self.stopped & (self.t_final == self.t)
         if ended.any():  # reached t_end: say whether it is at rest there too
-            tend = self._tendencies(self.q1, self.m, self.t)
+            tend = self._tendencies(self.q1, self.m, self.t, self.q3)
             self.stopped |= ended & self._at_rest(tend)
 
     def _stop(self, mask):
@@ -188,8 +203,11 @@ class _Run:
             self.stopped[b] = True
             self.t_final[b] = self.t[b]
             for time in self.times[b][self.next_out[b]:]:
-                self.snapshots[b].append((time, self.q1[b].copy(), self.m[b].copy()))
+                self.snapshots[b].append((time, self.q1[b].copy(), self.m[b].copy(), self._q3(b)))
             self.next_out[b] = len(self.times[b])
+
+    def _q3(self, b):
+        return None if self.q3 is None else self.q3[b].copy()
 
     def _result(self, b):
         grid, scene = self.grid, self.scenes[b]
@@ -216,8 +234,14 @@ class _Run:
             "rejected_steps": int(self.rejected[b]),
             "stop_reason": "rest" if self.stopped[b] and self.t_final[b] < scene.t_end else "t_end",
         }
+        phi = None
+        if scene.mixture is not None:
+            q3 = np.stack([s[3] for s in self.snapshots[b]])
+            phi = mixture.small_fraction(q1, q3)
+            summary |= mixture.summary(q1[-1], q3[-1], float(self.small_initial[b]), float(self.big_initial[b]),
+                                       ledger, grid.dnu)
         return Result(scene=scene, nu=grid.nu.copy(), t=t, h=h, u=u, H=H, q1=q1,
-                      q2=balance.q2_from_momentum(m, q1, eps, omega), summary=summary, shed=ledger.arrays())
+                      q2=balance.q2_from_momentum(m, q1, eps, omega), summary=summary, shed=ledger.arrays(), phi=phi)
 
 
 def _stage_time(weights, i):

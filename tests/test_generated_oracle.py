@@ -52,6 +52,7 @@ BASE = {
     "sqrt_g": _floats(1e-2, 3.0), "b2": _floats(-3.0, 3.0), "beta_": _floats(-0.5, 0.5),
     "alpha": _floats(1e-3, 1e3), "m": _floats(-10.0, 10.0), "L1": _floats(-10.0, 10.0),
     "L2": _floats(-10.0, 10.0), "q1_tol": _floats(1e-12, 1e-3), "eta": _floats(0.0, 1.0), "C": _floats(-5.0, 5.0),
+    "Phi": _floats(0.0, 1.0), "F1": _floats(-10.0, 10.0),  # §5: small fraction, face mass flux
     # derivation/shallow_water.py: depths either side of a dam, behind its shock, ξ = x/t
     "h_tol": _floats(1e-12, 1e-3), "xi": _floats(-10.0, 10.0), "h_l": _floats(1e-6, 10.0),
     "h_r": _floats(1e-6, 10.0), "h_m": _floats(1e-6, 10.0),

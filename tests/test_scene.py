@@ -65,8 +65,8 @@ def test_bad_scene_names_the_key_and_range(table, key, value, message):
 
 
 def test_unknown_and_missing_tables():
-    with pytest.raises(SceneError, match="unknown table 'mixture'"):
-        Scene.from_dict({**BASE, "mixture": {}})
+    with pytest.raises(SceneError, match="unknown table 'segregation'"):
+        Scene.from_dict({**BASE, "segregation": {}})
     with pytest.raises(SceneError, match=r"table \[numerics\] is required"):
         Scene.from_dict({k: v for k, v in BASE.items() if k != "numerics"})
 

@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "mixture_flux", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_state", "cell_terms", "vertical_extent"]
+__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_state", "cell_terms", "vertical_extent"]
 
 
 def velocity_from_state(q1, q2, g, epsilon, omega):
@@ -125,6 +125,22 @@ def mixture_flux(q1, q2, q3, g, epsilon, omega, eta):
     """
     _x0 = q3/q1
     return _x0*(_x0*(1 - eta) + eta)*(-epsilon*omega*q1**2 + q2)/g
+
+
+def small_flux(Phi, F1, eta):
+    """Small-grain flux (5.6) from the face's mass flux F₁ = m/g and Φ̄: F₁Φ̄(1 − (1 − η)(1 − Φ̄)).
+
+    Operations: 6.
+    """
+    return F1*Phi*(-(1 - Phi)*(1 - eta) + 1)
+
+
+def big_speed_factor(Phi, eta):
+    """Mean speed of the big grains over the bulk's, 1 + (1 − η)Φ̄ (inverse grading (5.5)): bounds every speed of §5.
+
+    Operations: 3.
+    """
+    return Phi*(1 - eta) + 1
 
 
 def flux_mass_m(m, g):

@@ -1,0 +1,96 @@
+"""Binary mixtures (§5): the small-grain mass q₃ = ghΦ̄ beside the bulk (q₁, m).
+
+Only scenes with a ``[mixture]`` table carry q₃; a batch with none carries no q₃ arrays and
+makes no mixture kernel calls. In a batch that mixes both, the mono-disperse rows carry q₃ = 0:
+their faces have Φ̄ = 0, so their local speeds and fluxes are bit-for-bit those of the bulk alone.
+
+The KT flux of (5.6) goes through the same faces as q₁'s and keeps 0 ≤ q₃ ≤ q₁ (small and
+big grains both non-negative) by construction:
+
+- Φ̄ is reconstructed, not q₃: its slope is the scheme's limited slope, clipped to
+  min(Φ̄ⱼ, 1 − Φ̄ⱼ) (a no-op for minmod), and shared between the two faces in proportion to the
+  other face's mass, Φ̄^± = Φ̄ⱼ ± dΦ̄·q₁^∓/(q₁⁻ + q₁⁺). Then Φ̄^± ∈ [0, 1] and the face masses
+  q₃^± = q₁^±Φ̄^± average to the cell's q₃ whenever q₁'s faces average to its q₁, so each
+  species is reconstructed like the bulk (the premise of KT's positivity argument, §3 there).
+- The local speed must bound each species' own speed where that species is present. The
+  small grains move at η + (1 − η)Φ̄ ≤ 1 times the bulk speed, the big ones at 1 + (1 − η)Φ̄
+  (derivation/balance.py, which also shows that this bounds the third eigenvalue): the bulk's
+  speed bound a is scaled by the big grains' factor at each face side that holds big grains
+  (Φ̄ < 1). With Φ̄ = 0, Φ̄ = 1 or η = 1 the factor is exactly 1 and a is the bulk's own.
+
+The resting-face rules of ``kt`` apply to q₃ as to q₁ (closed, or upwind from the moving side),
+so a static deposit keeps its grading exactly.
+"""
+
+import numpy as np
+
+from regolith_ref._generated import balance
+
+# Mono-disperse rows of a mixed batch: no small grains, and an η that makes no difference there.
+_MONO_ETA = 1.0
+
+
+def bulk_state(state):
+    """The (h, ū₂) part of an ``initial_state`` that may also give Φ̄: (h, ū₂) or (h, ū₂, Φ̄)."""
+    return None if state is None else tuple(state)[:2]
+
+
+def initial_small_mass(scenes, q1, states):
+    """(q₃, η) of a batch: q₃ = Φ̄ q₁ from ``mixture.small_fraction`` (or from the Φ̄ of a
+    3-tuple initial state), η as a (B, 1) column; (None, None) when no scene is a mixture."""
+    if all(s.mixture is None for s in scenes):
+        return None, None
+    rows, etas = [], []
+    for b, (scene, state) in enumerate(zip(scenes, states)):
+        if scene.mixture is None:
+            rows.append(np.zeros_like(q1[b]))
+            etas.append(_MONO_ETA)
+            continue
+        phi = scene.mixture.small_fraction
+        if state is not None and len(tuple(state)) == 3:
+            phi = np.broadcast_to(np.asarray(tuple(state)[2], float), q1[b].shape)
+            if not (np.all(np.isfinite(phi)) and np.all((phi >= 0.0) & (phi <= 1.0))):
+                raise ValueError("initial_state: Φ̄ must be finite and in [0, 1], of shape (cells,)")
+        rows.append(q1[b] * phi)
+        etas.append(scene.mixture.eta)
+    return np.stack(rows), np.array(etas, float)[:, None]
+
+
+def small_fraction(q1, q3):
+    """Φ̄ = q₃/q₁ (5.4); 0 in empty cells."""
+    return np.divide(q3, q1, out=np.zeros_like(q3), where=q1 > 0.0)
+
+
+def face_fractions(phi, d_phi, q1_minus, q1_plus):
+    """(Φ̄⁻, Φ̄⁺) at each cell's left and right face, from Φ̄, its limited slope Δν·∂Φ̄/∂ν and the
+    cell's own face masses q₁^∓: bounded in [0, 1], q₃ conserved by the reconstruction."""
+    bound = np.minimum(phi, 1.0 - phi)
+    d = np.clip(d_phi, -bound, bound)
+    total = q1_minus + q1_plus
+    empty = total <= 0.0
+    share = np.divide(1.0, total, out=np.zeros_like(total), where=~empty)
+    w_minus = np.where(empty, 0.5, q1_minus * share)
+    w_plus = np.where(empty, 0.5, q1_plus * share)
+    # the clip only absorbs rounding: in exact arithmetic both already lie in [0, 1]
+    return np.clip(phi - d * w_plus, 0.0, 1.0), np.clip(phi + d * w_minus, 0.0, 1.0)
+
+
+def face_fluxes(phi_f, q1_f, f1, eta):
+    """At both sides of every face: q₃ = q₁Φ̄, the small-grain flux F₃ of (5.6), and the factor
+    that scales the bulk's speed bound to cover the big grains (1 where there are none)."""
+    factor = np.where(phi_f < 1.0, balance.big_speed_factor(phi_f, eta), 1.0)
+    return q1_f * phi_f, balance.small_flux(phi_f, f1, eta), factor
+
+
+def summary(q1, q3, small_initial, big_initial, ledger, dnu):
+    """Species masses at the end and shed, for ``Result.summary``."""
+    small, big = float(q3.sum() * dnu), float((q1 - q3).sum() * dnu)
+    shed_small = ledger.total_small()
+    shed_big = ledger.total() - shed_small
+    return {
+        "mass_small_initial": small_initial, "mass_big_initial": big_initial,
+        "mass_small_final": small, "mass_big_final": big,
+        "mass_shed_small": shed_small, "mass_shed_big": shed_big,
+        "shed_fraction_small": shed_small / small_initial if small_initial > 0 else 0.0,
+        "shed_fraction_big": shed_big / big_initial if big_initial > 0 else 0.0,
+    }

@@ -1,0 +1,205 @@
+"""Binary mixtures (§5, issue 6): 0 ≤ q₃ ≤ q₁ after every stage, each species conserved or
+ledgered, plug flow (η = 1) moving Φ̄ with the bulk, one-species layers equal to the
+mono-disperse run, the mirror symmetry, batches, the scene table, and a manufactured-solution
+order test that includes q₃ (residual derived in derivation/mixture_mms.py)."""
+
+import math
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given, settings, strategies as st
+
+from derivation import mixture_mms as mms
+from derivation.geometry import mu_e as mu_e_symbol, nu as nu_symbol
+from derivation import balance as Bl
+from derivation.gravity import A1, A2, omega as omega_symbol, omega_th_sq
+from regolith_ref import Body, Initial, Scene, SceneError, solve
+from regolith_ref._generated import statics
+from regolith_ref.scene import Mixture
+from regolith_ref.solver import _Run
+
+
+@st.composite
+def mixture_scenes(draw, **fixed):
+    """Small random mixture scenes: any spin in [−1.2, 1.2] (shedding included), δ up to 30°,
+    a uniform layer or a dune anywhere, any initial small fraction and η."""
+    dune = draw(st.booleans())
+    initial = Initial(kind="dune", nu0=draw(st.floats(0, 2 * math.pi)), amplitude=draw(st.floats(0.5, 4.0)),
+                      width=draw(st.floats(0.1, 0.6)), base=draw(st.sampled_from([0.0, 0.05, 0.5]))) \
+        if dune else Initial(kind="uniform", H=draw(st.floats(0.2, 2.0)))
+    values = dict(mu_e=draw(st.floats(0.2, 1.5)), omega=draw(st.floats(-1.2, 1.2)),
+                  delta_deg=draw(st.floats(0.0, 30.0)), epsilon=draw(st.floats(1e-3, 0.02)),
+                  initial=initial, cells=draw(st.sampled_from([32, 64, 128])),
+                  t_end=draw(st.floats(0.2, 2.0)), shedding=draw(st.booleans()),
+                  limiter=draw(st.sampled_from(["minmod", "mc"])),
+                  mixture=Mixture(small_fraction=draw(st.sampled_from([0.0, 0.3, 0.5, 0.9, 1.0])),
+                                  eta=draw(st.sampled_from([0.0, 0.5, 1.0]))))
+    values.update(fixed)
+    return Scene(**values)
+
+
+def _run_checking_stages(scene):
+    """Solve while asserting 0 ≤ q₃ ≤ q₁ on every state the operator sees (every stage)."""
+    run = _Run([scene], None, [None])
+    operator = run._tendencies
+
+    def checked(q1, m, t, q3=None):
+        assert np.all(q3 >= 0.0) and np.all(q3 <= q1), (q3 - q1).max()
+        return operator(q1, m, t, q3)
+
+    run._tendencies = checked
+    return run.run()[0]
+
+
+@settings(max_examples=25)
+@given(mixture_scenes())
+def test_small_grains_stay_between_zero_and_the_bulk_and_each_species_is_conserved(scene):
+    r = _run_checking_stages(scene)
+    s = r.summary
+    q3 = r.phi * r.q1
+    assert np.all(np.isfinite(r.phi)) and np.all((r.phi >= 0.0) & (r.phi <= 1.0))
+    assert np.all(q3 <= r.q1)
+    for species in ("small", "big"):
+        initial = s[f"mass_{species}_initial"]
+        assert abs(s[f"mass_{species}_final"] + s[f"mass_shed_{species}"] - initial) <= 1e-12 * s["mass_initial"]
+    assert s["mass_shed_small"] + s["mass_shed_big"] == pytest.approx(s["mass_shed"], rel=1e-12, abs=1e-300)
+    assert s["mass_shed_small"] == pytest.approx(float(np.sum(r.shed["shed_small"])), abs=0)
+    if not scene.shedding:
+        assert s["mass_shed_small"] == 0.0 and s["mass_shed_big"] == 0.0
+
+
+@settings(max_examples=10)
+@given(mixture_scenes(mixture=Mixture(small_fraction=0.3, eta=1.0)))
+def test_plug_flow_keeps_a_uniform_fraction_uniform(scene):
+    """η = 1: the small grains move with the bulk, F₃ = Φ̄F₁, so Φ̄ = 0.3 stays 0.3 to round-off."""
+    r = solve(scene)
+    wet = r.q1 > 0.0
+    assert np.max(np.abs(r.phi[wet] - 0.3)) <= 1e-13
+
+
+@settings(max_examples=10)
+@given(mixture_scenes(mixture=Mixture(small_fraction=0.5, eta=1.0), shedding=False), st.floats(0.0, 2 * math.pi))
+def test_plug_flow_treats_both_species_alike(scene, nu0):
+    """η = 1: swapping the species (Φ̄ → 1 − Φ̄) gives the complement to round-off; with shear
+    (η < 1) it does not, the big grains being the faster ones."""
+    run = _Run([scene], None, [None])
+    x = run.grid.nu
+    h = (run.q1[0] / run.grid.g[0])
+    phi = 0.5 + 0.4 * np.cos(x - nu0)
+    states = [(h, 0.0 * h, phi), (h, 0.0 * h, 1.0 - phi)]
+    a, b = solve([scene, scene], initial_state=states)
+    assert np.max(np.abs(a.phi * a.q1 - (b.q1 - b.phi * b.q1))) <= 1e-12 * np.max(a.q1)
+    sheared = scene.replace(mixture=Mixture(small_fraction=0.5, eta=0.0))
+    a, b = solve([sheared, sheared], initial_state=states)
+    if np.max(np.abs(a.u)) > 1e-3:
+        assert np.max(np.abs(a.phi * a.q1 - (b.q1 - b.phi * b.q1))) > 1e-6 * np.max(a.q1)
+
+
+@settings(max_examples=12)
+@given(mixture_scenes(), st.sampled_from([0.0, 1.0]))
+def test_a_layer_of_one_species_is_the_mono_disperse_run(scene, fraction):
+    """Only small (Φ̄ = 1) or only big (Φ̄ = 0) grains: q₁, ū₂ and the ledger bit-for-bit those
+    of the scene without a mixture, and Φ̄ stays at its value wherever there are grains."""
+    scene = scene.replace(mixture=Mixture(small_fraction=fraction, eta=scene.mixture.eta))
+    mix, mono = solve(scene), solve(scene.replace(mixture=None))
+    assert np.array_equal(mix.t, mono.t)
+    for name in ("q1", "q2", "u", "H"):
+        assert np.array_equal(getattr(mix, name), getattr(mono, name)), name
+    for key, value in mono.shed.items():
+        assert np.array_equal(mix.shed[key], value)
+    wet = mix.q1 > 0.0
+    assert np.all(mix.phi[wet] == fraction)
+    assert mono.phi is None and "mass_shed_small" not in mono.summary and "phi" not in mono.arrays()
+
+
+@settings(max_examples=8)
+@given(mixture_scenes(shedding=False))
+def test_mirror_symmetry(scene):
+    """ν → −ν with ω → −ω and ū → −ū maps mixture solutions to mixture solutions."""
+    init = scene.initial
+    mirrored = scene.replace(omega=-scene.omega,
+                             initial=init if init.kind == "uniform" else
+                             Initial(kind="dune", nu0=2 * math.pi - init.nu0, amplitude=init.amplitude,
+                                     width=init.width, base=init.base))
+    a, b = solve(scene), solve(mirrored)
+    scale = float(np.max(a.H)) + 1e-300
+    assert np.max(np.abs(a.H - b.H[:, ::-1])) <= 1e-9 * scale
+    assert np.max(np.abs(a.phi * a.q1 - (b.phi * b.q1)[:, ::-1])) <= 1e-9 * float(np.max(a.q1))
+
+
+def test_a_mixed_batch_equals_its_scenes_run_alone():
+    """Mono-disperse rows of a batch with mixtures carry q₃ = 0 and are unchanged by it."""
+    batch = [Scene(omega=0.34, delta_deg=4.0, cells=64, t_end=3.0, mixture=Mixture(0.5, 0.0)),
+             Scene(omega=0.9, delta_deg=20.0, cells=64, t_end=2.0,
+                   initial=Initial(kind="dune", nu0=2.3, amplitude=3.0, width=0.2, base=0.05)),
+             Scene(mu_e=0.7, omega=-1.1, delta_deg=10.0, cells=64, t_end=1.5, mixture=Mixture(0.8, 0.5))]
+    for scene, together in zip(batch, solve(batch)):
+        alone = solve(scene)
+        for name in ("t", "q1", "q2", "u"):
+            assert np.array_equal(getattr(alone, name), getattr(together, name)), name
+        assert (alone.phi is None) == (scene.mixture is None)
+        if alone.phi is not None:
+            assert np.array_equal(alone.phi, together.phi)
+        assert alone.summary == together.summary
+
+
+def test_a_layer_held_by_friction_keeps_its_grading_exactly():
+    """A layer in the static band is a fixed point: q₃ does not change a bit either."""
+    band = Body(0.4).static_band(4.0)
+    scene = Scene(omega=0.5 * (band.omega_minus + band.omega_plus), delta_deg=4.0, cells=64, t_end=10.0,
+                  mixture=Mixture(0.4, 0.0))
+    h = np.ones(64) * 0.2
+    phi = 0.5 + 0.4 * np.sin(np.arange(64))
+    r = solve(scene, initial_state=(h, 0.0 * h, phi))
+    assert np.array_equal(r.phi[-1], r.phi[0]) and np.array_equal(r.q1[-1], r.q1[0])
+
+
+@pytest.mark.parametrize("table,message", [
+    ({"small_fraction": 1.5, "eta": 0.0}, "mixture.small_fraction must be in [0, 1] (got 1.5)"),
+    ({"small_fraction": 0.5, "eta": -0.1}, "mixture.eta must be in [0, 1] (got -0.1)"),
+    ({"small_fraction": "half", "eta": 0.0}, "mixture.small_fraction must be a finite number in [0, 1]"),
+    ({"eta": 0.0}, "mixture.small_fraction is required"),
+    ({"small_fraction": 0.5, "eta": 0.0, "S": 1.0}, "unknown key mixture.S"),
+])
+def test_bad_mixture_tables_name_the_key(table, message):
+    base = {"body": {"mu_e": 0.4}, "rotation": {"omega": 0.34}, "regolith": {"delta_deg": 4.0},
+            "initial": {"kind": "uniform", "H": 1.0}, "numerics": {"cells": 64, "t_end": 1.0}}
+    assert Scene.from_dict(base).mixture is None
+    with pytest.raises(SceneError, match=message.replace("[", r"\[").replace("]", r"\]").replace("(", r"\(")
+                       .replace(")", r"\)")):
+        Scene.from_dict({**base, "mixture": table})
+
+
+def _manufactured(scene):
+    """(source, exact) of derivation/mixture_mms.py with the scene's numbers substituted."""
+    body = Body(scene.mu_e)
+    phi, delta = math.radians(scene.phi_deg), math.radians(scene.delta_deg)
+    k = float(statics.earth_pressure_active(phi, delta))
+    assert k == pytest.approx(float(statics.earth_pressure_passive(phi, delta)), rel=1e-14)  # φ = δ: one k
+    values = {mu_e_symbol: scene.mu_e, omega_symbol: scene.omega, Bl.eps: scene.epsilon,
+              Bl.tan_delta: math.tan(delta), Bl.k: k, A1: body.A1, A2: body.A2, omega_th_sq: body.omega_th_sq,
+              Bl.eta: scene.mixture.eta}
+    args = (nu_symbol, mms.t)
+    sources = [sp.lambdify(args, s.subs(values), "numpy") for s in (mms.s1, mms.s2, mms.s3)]
+    fields = [sp.lambdify(args, f.subs(values), "numpy") for f in (mms.h_exact, mms.u_exact, mms.phi_exact)]
+    return (lambda x, time: tuple(f(x, time) + 0 * x for f in sources),
+            lambda x, time: tuple(f(x, time) + 0 * x for f in fields))
+
+
+@pytest.mark.parametrize("eta", [0.0, 0.5])
+def test_manufactured_solution_with_a_mixture_is_second_order(eta):
+    """Every bulk term on, segregation (η < 1), unlimited reconstruction: L1 order ≥ 1.8 for h,
+    ū₂ and Φ̄ at the finest pair."""
+    errors = []
+    for N in (64, 128, 256):
+        scene = Scene(omega=0.34, delta_deg=4.0, cells=N, t_end=0.5, limiter="none", cfl=0.3,
+                      mixture=Mixture(0.5, eta))
+        x = (np.arange(N) + 0.5) * 2 * np.pi / N
+        source, exact = _manufactured(scene)
+        r = solve(scene, source=source, initial_state=exact(x, 0.0))
+        h, u, phi = exact(x, 0.5)
+        errors.append([np.mean(np.abs(r.h[-1] - h)), np.mean(np.abs(r.u[-1] - u)), np.mean(np.abs(r.phi[-1] - phi))])
+    e = np.array(errors)
+    orders = np.log2(e[:-1] / e[1:])
+    assert np.all(orders[-1] >= 1.8), orders
