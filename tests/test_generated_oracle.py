@@ -42,7 +42,7 @@ def _signed(lo, hi):
 
 
 BASE = {
-    "nu": _floats(0.0, 2 * math.pi), "mu_e": _floats(1e-6, 50.0),
+    "nu": _floats(0.0, 2 * math.pi), "t": _floats(0.0, 20.0), "mu_e": _floats(1e-6, 50.0),
     "omega": _signed(-3.0, 3.0),
     "u": _floats(-3.0, 3.0), "h": _floats(0.0, 10.0), "b1": _signed(-5.0, 1.0), "tan_delta": _floats(0.0, 3.0),
     "phi": _floats(0.0, math.radians(89.0)), "q1": _floats(1e-6, 10.0), "q2": _floats(-10.0, 10.0),
@@ -95,7 +95,7 @@ def _mp_function(expr, args):
     mapping = dict(zip([str(s) for s in symbols], symbols))
     expr = expr.subs({s: mapping[str(s)] for s in expr.free_symbols}) if not isinstance(expr, tuple) else \
         tuple(e.subs({s: mapping[str(s)] for s in e.free_symbols}) for e in expr)
-    return sp.lambdify(symbols, expr, modules=[MPMATH_FUNCTIONS, "mpmath"])
+    return sp.lambdify(symbols, expr, modules=[MPMATH_FUNCTIONS, "mpmath"], cse=True)
 
 
 def _condition(f, point, index, out_index):

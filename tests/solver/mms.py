@@ -1,49 +1,65 @@
-"""A manufactured solution of (4.2)–(4.3) with every term on: the residual is derived here by
-SymPy from the derivation's own flux and source (derivation/balance.py), not typed in."""
+"""The manufactured solution of derivation/mms.py at a scene's parameters, and its errors.
+
+The residual source is generated code (regolith_ref/_generated/mms.py), one per model: every
+term on, or one term removed as the solver's physics switch removes it.
+"""
 
 import math
 
 import numpy as np
-import sympy as sp
 
-from derivation import balance as Bl
-from derivation.geometry import alpha, beta, metric_g, mu_e, nu, sqrt_g
-from derivation.gravity import A1, A2, b1_printed, omega, omega_th_sq
-from regolith_ref import Body
+from regolith_ref import Body, solve
+from regolith_ref._generated import balance, mms, statics
 
-t = sp.Symbol("t", real=True)
-H_EXACT = 1 + sp.Rational(3, 10) * sp.sin(nu - t / 2)  # H = √g h > 0
-U_EXACT = sp.Rational(1, 10) + sp.Rational(1, 20) * sp.cos(nu + t / 3)  # one sign: smooth friction
+TERMS = ("coriolis", "curvature", "pressure", "friction", "gravity")
 
 
-def residual_source(scene):
-    """(s₁, s₂)(ν, t) that make (H_EXACT, U_EXACT) solve the scene's (4.2)–(4.3)."""
+def source(scene, without=None):
+    """(ν, t) ↦ (s₁, s₂) that make the exact fields solve the scene's (4.2)–(4.3) with the term
+    ``without`` (one of TERMS, or None) removed. The model takes one k: the scene needs φ = δ."""
+    if scene.phi_deg != scene.delta_deg:
+        raise ValueError("the manufactured solution needs phi_deg = delta_deg (k_act = k_pass)")
+    phi = math.radians(scene.phi_deg)
+    k_act, k_pass = statics.earth_pressure_active(phi, phi), statics.earth_pressure_passive(phi, phi)
+    assert abs(k_act - k_pass) <= 1e-14 * k_act
+    _require_positive_basal_pressure(scene)
     body = Body(scene.mu_e)
-    phi, delta = math.radians(scene.phi_deg), math.radians(scene.delta_deg)
-    from regolith_ref._generated import statics
-
-    k_act = float(statics.earth_pressure_active(phi, delta))
-    k_pass = float(statics.earth_pressure_passive(phi, delta))
-    h = H_EXACT / sqrt_g
-    q1 = metric_g * h
-    m = metric_g * sqrt_g * h * U_EXACT
-    q2 = m + Bl.eps * omega * q1**2
-    psi = alpha * U_EXACT**2 / metric_g + sqrt_g * (b1_printed + 2 * omega * U_EXACT)
-    k = sp.Piecewise((k_act, sp.diff(U_EXACT, nu) >= 0), (k_pass, True))
-    F1, F2, Sf, Sc, Sp = Bl.flux_and_source(q1, q2, metric_g, beta, psi, 1)
-    S_gravity = (sp.sin(nu) * sp.cos(nu) * (omega_th_sq - omega**2) / sqrt_g) * sqrt_g * q1
-    r1 = sp.diff(q1, t) + sp.diff(F1, nu)
-    r2 = sp.diff(q2, t) + sp.diff(F2, nu) - (Sf + Sc + Sp + S_gravity)
-    values = {mu_e: scene.mu_e, omega: scene.omega, Bl.eps: scene.epsilon, Bl.tan_delta: math.tan(delta),
-              Bl.k: k, A1: body.A1, A2: body.A2, omega_th_sq: body.omega_th_sq}
-    f1 = sp.lambdify((nu, t), r1.subs(values), "numpy")
-    f2 = sp.lambdify((nu, t), r2.subs(values), "numpy")
-    return lambda x, time: (f1(x, time) + 0 * x, f2(x, time) + 0 * x)
+    kernel = mms.source if without is None else getattr(mms, f"source_without_{without}")
+    params = (scene.mu_e, scene.omega, scene.epsilon, math.tan(phi), float(k_act), body.A1, body.A2, body.omega_th_sq)
+    return lambda nu, t: kernel(nu, t, *params)
 
 
-def exact(scene, x, time):
-    """(h, ū₂) of the manufactured solution at cell centres — point values; the O(Δν²) gap to
+def _require_positive_basal_pressure(scene):
+    """ψ < 0 on the exact fields up to t_end (as the solver's switches leave ψ): no cell sheds."""
+    body = Body(scene.mu_e)
+    nu = np.linspace(0.0, 2 * math.pi, 721)[:, None]
+    t = np.linspace(0.0, scene.t_end, 64)[None, :]
+    g = body.sqrt_g(nu) ** 2
+    alpha = body.alpha if scene.curvature else 0.0
+    omega = scene.omega if scene.coriolis else 0.0
+    psi = balance.basal_pressure(mms.exact_velocity(nu, t), g, alpha, body.b1(nu, scene.omega), omega)
+    if np.max(psi) >= 0.0:
+        raise ValueError(f"the manufactured fields shed at this scene (max psi = {np.max(psi):.3g})")
+
+
+def exact(scene, x, t):
+    """(h, ū₂) of the manufactured solution at cell centres: point values; their O(Δν²) gap to
     cell averages does not change the observed order."""
-    h = sp.lambdify((nu, t), (H_EXACT / sqrt_g).subs(mu_e, scene.mu_e), "numpy")
-    u = sp.lambdify((nu, t), U_EXACT, "numpy")
-    return h(x, time) + 0 * x, u(x, time) + 0 * x
+    return mms.exact_depth(x, t, scene.mu_e), mms.exact_velocity(x, t) + 0.0 * x
+
+
+def errors(scene, without=None):
+    """L1 (Δν Σ|e|) and L∞ errors of h and ū₂ at t_end, the scene started on the exact fields."""
+    x = (np.arange(scene.cells) + 0.5) * 2 * math.pi / scene.cells
+    r = solve(scene, source=source(scene, without), initial_state=exact(scene, x, 0.0))
+    h, u = exact(scene, x, scene.t_end)
+    dnu = 2 * math.pi / scene.cells
+    e_h, e_u = np.abs(r.h[-1] - h), np.abs(r.u[-1] - u)
+    return {"h_L1": dnu * e_h.sum(), "h_Linf": e_h.max(), "u_L1": dnu * e_u.sum(), "u_Linf": e_u.max(),
+            "steps": r.summary["steps"]}
+
+
+def orders(rows):
+    """Observed orders log₂(e_N / e_2N) between successive rows of ``errors`` (N doubling)."""
+    keys = ("h_L1", "h_Linf", "u_L1", "u_Linf")
+    return [{key: math.log2(a[key] / b[key]) for key in keys} for a, b in zip(rows[:-1], rows[1:])]

@@ -1,6 +1,6 @@
 """The solver's properties (§4): conservation and the shedding ledger, positivity, symmetries,
-exact rest, friction that never reverses, batch = solo, a manufactured-solution order test, and
-the figure-10 equipotential check."""
+exact rest, friction that never reverses, batch = solo, and the figure-10 equipotential check
+(manufactured-solution convergence: test_convergence.py)."""
 
 import math
 
@@ -13,7 +13,6 @@ from regolith_ref.friction import clamp
 from regolith_ref.grid import build_grid
 from regolith_ref.kt import tendencies
 from regolith_ref.solver import _Run
-from tests.solver.mms import exact, residual_source
 
 
 @st.composite
@@ -129,34 +128,6 @@ def test_output_times_are_hit_exactly():
     scene = Scene(omega=0.5, delta_deg=2.0, cells=32, t_end=1.7, output_times=(0.0, 0.1, 0.333, 1.0))
     r = solve(scene)
     assert r.t.tolist() == [0.0, 0.1, 0.333, 1.0, 1.7]
-
-
-@pytest.mark.parametrize("integrator", ["ssp-rk2", "ssp-rk3"])
-def test_manufactured_solution_is_second_order(integrator):
-    """Every term on (Coriolis, curvature, pressure, friction, gravity); exact fields of one-signed
-    velocity with ψ < 0. Unlimited reconstruction: L1 order ≥ 1.8 for h and u at the finest pair."""
-    errors = []
-    for N in (64, 128, 256):
-        scene = Scene(omega=0.34, delta_deg=4.0, cells=N, t_end=0.5, limiter="none", integrator=integrator,
-                      cfl=0.3)
-        x = (np.arange(N) + 0.5) * 2 * np.pi / N
-        r = solve(scene, source=residual_source(scene), initial_state=exact(scene, x, 0.0))
-        h, u = exact(scene, x, 0.5)
-        errors.append((np.mean(np.abs(r.h[-1] - h)), np.mean(np.abs(r.u[-1] - u))))
-    e = np.array(errors)
-    orders = np.log2(e[:-1] / e[1:])
-    assert np.all(orders[-1] >= 1.8), orders
-
-
-def test_manufactured_solution_with_the_limiter_converges():
-    """minmod clips the smooth extrema: still convergent, order ≥ 1.3 at the finest pair."""
-    errors = []
-    for N in (64, 128, 256):
-        scene = Scene(omega=0.34, delta_deg=4.0, cells=N, t_end=0.5, cfl=0.3)
-        x = (np.arange(N) + 0.5) * 2 * np.pi / N
-        r = solve(scene, source=residual_source(scene), initial_state=exact(scene, x, 0.0))
-        errors.append(np.mean(np.abs(r.h[-1] - exact(scene, x, 0.5)[0])))
-    assert math.log2(errors[-2] / errors[-1]) >= 1.3
 
 
 @pytest.mark.parametrize("omega", [0.34, 0.76])
