@@ -21,7 +21,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from regolith_ref import Scene, solve  # noqa: E402
-from tests.solver.mms import errors, exact, orders, source  # noqa: E402
+from tests.solver.mms import errors, exact, orders, residual_source  # noqa: E402
 
 FIGURES = ROOT / "reports" / "figures" / "convergence"
 CELLS = (32, 64, 128, 256, 512, 1024)
@@ -54,7 +54,7 @@ def switch_study():
 
 def final_state(scene):
     x = (np.arange(scene.cells) + 0.5) * 2 * math.pi / scene.cells
-    r = solve(scene, source=source(scene), initial_state=exact(scene, x, 0.0))
+    r = solve(scene, source=residual_source(scene), initial_state=exact(scene, x, 0.0))
     return r.h[-1], r.summary["steps"]
 
 

@@ -14,7 +14,7 @@ from regolith_ref._generated import balance, mms, statics
 TERMS = ("coriolis", "curvature", "pressure", "friction", "gravity")
 
 
-def source(scene, without=None):
+def residual_source(scene, without=None):
     """(ν, t) ↦ (s₁, s₂) that make the exact fields solve the scene's (4.2)–(4.3) with the term
     ``without`` (one of TERMS, or None) removed. The model takes one k: the scene needs φ = δ."""
     if scene.phi_deg != scene.delta_deg:
@@ -51,7 +51,7 @@ def exact(scene, x, t):
 def errors(scene, without=None):
     """L1 (Δν Σ|e|) and L∞ errors of h and ū₂ at t_end, the scene started on the exact fields."""
     x = (np.arange(scene.cells) + 0.5) * 2 * math.pi / scene.cells
-    r = solve(scene, source=source(scene, without), initial_state=exact(scene, x, 0.0))
+    r = solve(scene, source=residual_source(scene, without), initial_state=exact(scene, x, 0.0))
     h, u = exact(scene, x, scene.t_end)
     dnu = 2 * math.pi / scene.cells
     e_h, e_u = np.abs(r.h[-1] - h), np.abs(r.u[-1] - u)

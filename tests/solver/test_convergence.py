@@ -14,7 +14,7 @@ import pytest
 
 from regolith_ref import Scene, solve
 from regolith_ref._generated import mms as generated
-from tests.solver.mms import errors, exact, orders, source
+from tests.solver.mms import errors, exact, orders, residual_source
 
 BASE = dict(mu_e=0.4, omega=0.34, delta_deg=4.0, epsilon=0.004, t_end=0.5, cfl=0.3)
 
@@ -78,7 +78,7 @@ def test_friction_off_is_delta_zero():
 
 def _final_h(scene):
     x = (np.arange(scene.cells) + 0.5) * 2 * math.pi / scene.cells
-    return solve(scene, source=source(scene), initial_state=exact(scene, x, 0.0)).h[-1]
+    return solve(scene, source=residual_source(scene), initial_state=exact(scene, x, 0.0)).h[-1]
 
 
 @pytest.mark.parametrize("integrator,order", [("ssp-rk2", 2.0), ("ssp-rk3", 3.0)])
