@@ -42,7 +42,8 @@ def _parser():
     analyze.add_argument("--omega", help="non-dimensional rotation rate ω, either sign")
     analyze.add_argument("--nu", help="surface angle ν in radians (needs --omega)")
     analyze.add_argument("--json", action="store_true", help="one JSON object on stdout")
-    run = commands.add_parser("run", help="evolve a scene (§4) and write result.npz, summary.json, deposit.png")
+    run = commands.add_parser("run", help="evolve a scene (§4) and write result.npz, summary.json, deposit.png "
+                              "(and mixture.png for a [mixture] scene, §5)")
     run.add_argument("scene", help="scene TOML file")
     run.add_argument("--out", required=True, help="output folder")
     run.add_argument("--json", action="store_true", help="also print the summary as JSON")
@@ -148,6 +149,7 @@ def _progress_bar():
 
 def run(args):
     from regolith_ref.plots import deposit_figure
+    from regolith_ref.plots_mixture import mixture_figure
     from regolith_ref.result import save, write_folder
     from regolith_ref.solver import solve
 
@@ -157,6 +159,8 @@ def run(args):
     def fill(folder):
         save(result, folder)
         deposit_figure(result, folder / "deposit.png")
+        if result.phi is not None:
+            mixture_figure(result, folder / "mixture.png")
 
     write_folder(out, fill)
     if args.json:

@@ -13,10 +13,11 @@ big grains both non-negative) by construction:
   q₃^± = q₁^±Φ̄^± average to the cell's q₃ whenever q₁'s faces average to its q₁, so each
   species is reconstructed like the bulk (the premise of KT's positivity argument, §3 there).
 - The local speed must bound each species' own speed where that species is present. The
-  small grains move at η + (1 − η)Φ̄ ≤ 1 times the bulk speed, the big ones at 1 + (1 − η)Φ̄
-  (derivation/balance.py, which also shows that this bounds the third eigenvalue): the bulk's
-  speed bound a is scaled by the big grains' factor at each face side that holds big grains
-  (Φ̄ < 1). With Φ̄ = 0, Φ̄ = 1 or η = 1 the factor is exactly 1 and a is the bulk's own.
+  small grains move at η + (1 − η)Φ̄ ≤ 1 times the bulk speed v = F₁/q₁, the big ones at
+  1 + (1 − η)Φ̄ (derivation/balance.py, which also shows that this bounds the third
+  eigenvalue): where both are present the local speed is max(a, |v|(1 + (1 − η)Φ̄)), a the
+  bulk's bound. A species alone moves with the bulk, which a already covers (as the bulk's own
+  positivity assumes, a ≥ |v|), so with Φ̄ = 0 or 1 the speed is a, bit for bit.
 
 The resting-face rules of ``kt`` apply to q₃ as to q₁ (closed, or upwind from the moving side),
 so a static deposit keeps its grading exactly.
@@ -75,11 +76,13 @@ def face_fractions(phi, d_phi, q1_minus, q1_plus):
     return np.clip(phi - d * w_plus, 0.0, 1.0), np.clip(phi + d * w_minus, 0.0, 1.0)
 
 
-def face_fluxes(phi_f, q1_f, f1, eta):
-    """At both sides of every face: q₃ = q₁Φ̄, the small-grain flux F₃ of (5.6), and the factor
-    that scales the bulk's speed bound to cover the big grains (1 where there are none)."""
-    factor = np.where(phi_f < 1.0, balance.big_speed_factor(phi_f, eta), 1.0)
-    return q1_f * phi_f, balance.small_flux(phi_f, f1, eta), factor
+def face_fluxes(phi_f, q1_f, f1, v_f, eta):
+    """At both sides of every face: q₃ = q₁Φ̄, the small-grain flux F₃ of (5.6), and the big
+    grains' speed |v|(1 + (1 − η)Φ̄) (v = F₁/q₁ the bulk's) where both species are present, 0
+    where one is alone (it then moves with the bulk, whose speed the bulk's bound covers)."""
+    both = (phi_f > 0.0) & (phi_f < 1.0)
+    return (q1_f * phi_f, balance.small_flux(phi_f, f1, eta),
+            np.where(both, np.abs(v_f) * balance.big_speed_factor(phi_f, eta), 0.0))
 
 
 def summary(q1, q3, small_initial, big_initial, ledger, dnu):

@@ -33,7 +33,7 @@ def mixture_scenes(draw, **fixed):
                   initial=initial, cells=draw(st.sampled_from([32, 64, 128])),
                   t_end=draw(st.floats(0.2, 2.0)), shedding=draw(st.booleans()),
                   limiter=draw(st.sampled_from(["minmod", "mc"])),
-                  mixture=Mixture(small_fraction=draw(st.sampled_from([0.0, 0.3, 0.5, 0.9, 1.0])),
+                  mixture=Mixture(small_fraction=draw(st.one_of(st.sampled_from([0.0, 1.0]), st.floats(0.0, 1.0))),
                                   eta=draw(st.sampled_from([0.0, 0.5, 1.0]))))
     values.update(fixed)
     return Scene(**values)
@@ -52,7 +52,7 @@ def _run_checking_stages(scene):
     return run.run()[0]
 
 
-@settings(max_examples=25)
+@settings(max_examples=40)
 @given(mixture_scenes())
 def test_small_grains_stay_between_zero_and_the_bulk_and_each_species_is_conserved(scene):
     r = _run_checking_stages(scene)
@@ -78,6 +78,41 @@ def test_plug_flow_keeps_a_uniform_fraction_uniform(scene):
     assert np.max(np.abs(r.phi[wet] - 0.3)) <= 1e-13
 
 
+def _mass_label(q1):
+    """The mass coordinate s ∈ [0, 1] at cell centres, measured in each quarter of the ring from
+    its major-axis end (ν = 0 or π) towards the minor axis."""
+    quarter = len(q1) // 4
+    s = np.empty_like(q1)
+    for k in range(4):
+        part = slice(k * quarter, (k + 1) * quarter)
+        q = q1[part] if k % 2 == 0 else q1[part][::-1]
+        label = (np.cumsum(q) - 0.5 * q) / np.sum(q)
+        s[part] = label if k % 2 == 0 else label[::-1]
+    return s
+
+
+def test_plug_flow_carries_a_graded_profile_with_the_grains():
+    """η = 1: Φ̄ is constant along the bulk's particle paths. Without Coriolis the flow is mirror
+    symmetric about both axes, so no mass crosses ν = 0, π/2, π, 3π/2 and the mass coordinate s
+    of each quarter labels the particles: Φ̄ as a function of s stays what it was. The layer of
+    figure 11 (which moves by up to 3 times its depth here) converges to that, order ≥ 1.3."""
+    def profile(s):
+        return 0.5 + 0.3 * np.cos(np.pi * s)
+
+    errors = []
+    for N in (128, 256, 512):
+        scene = Scene(omega=0.34, delta_deg=4.0, cells=N, t_end=3.0, coriolis=False, shedding=False,
+                      mixture=Mixture(0.5, 1.0))
+        run = _Run([scene], None, [None])
+        q1 = run.q1[0]
+        h = q1 / run.grid.g[0]
+        r = solve(scene, initial_state=(h, 0.0 * h, profile(_mass_label(q1))))
+        final = r.q1[-1]
+        assert np.max(np.abs(final - q1)) > 1.0 * np.max(q1)  # it did move
+        errors.append(np.sum(np.abs(r.phi[-1] - profile(_mass_label(final))) * final) / np.sum(final))
+    assert errors[0] > errors[1] > errors[2] and math.log2(errors[1] / errors[2]) >= 1.3, errors
+
+
 @settings(max_examples=10)
 @given(mixture_scenes(mixture=Mixture(small_fraction=0.5, eta=1.0), shedding=False), st.floats(0.0, 2 * math.pi))
 def test_plug_flow_treats_both_species_alike(scene, nu0):
@@ -96,7 +131,7 @@ def test_plug_flow_treats_both_species_alike(scene, nu0):
         assert np.max(np.abs(a.phi * a.q1 - (b.q1 - b.phi * b.q1))) > 1e-6 * np.max(a.q1)
 
 
-@settings(max_examples=12)
+@settings(max_examples=20)
 @given(mixture_scenes(), st.sampled_from([0.0, 1.0]))
 def test_a_layer_of_one_species_is_the_mono_disperse_run(scene, fraction):
     """Only small (Φ̄ = 1) or only big (Φ̄ = 0) grains: q₁, ū₂ and the ledger bit-for-bit those
@@ -187,10 +222,10 @@ def _manufactured(scene):
             lambda x, time: tuple(f(x, time) + 0 * x for f in fields))
 
 
-@pytest.mark.parametrize("eta", [0.0, 0.5])
+@pytest.mark.parametrize("eta", [0.0, 0.5, 1.0])
 def test_manufactured_solution_with_a_mixture_is_second_order(eta):
-    """Every bulk term on, segregation (η < 1), unlimited reconstruction: L1 order ≥ 1.8 for h,
-    ū₂ and Φ̄ at the finest pair."""
+    """Every bulk term on, with segregation (η < 1) or a non-uniform Φ̄ carried by plug flow
+    (η = 1); unlimited reconstruction: L1 order ≥ 1.8 for h, ū₂ and Φ̄ at the finest pair."""
     errors = []
     for N in (64, 128, 256):
         scene = Scene(omega=0.34, delta_deg=4.0, cells=N, t_end=0.5, limiter="none", cfl=0.3,
@@ -203,3 +238,45 @@ def test_manufactured_solution_with_a_mixture_is_second_order(eta):
     e = np.array(errors)
     orders = np.log2(e[:-1] / e[1:])
     assert np.all(orders[-1] >= 1.8), orders
+
+
+MIXTURE_SCENE = """
+[body]
+mu_e = 0.4
+[rotation]
+omega = 1.0
+[regolith]
+delta_deg = 30.0
+epsilon = 0.004
+[initial]
+kind = "uniform"
+H = 1.0
+[mixture]
+small_fraction = 0.5
+eta = 0.0
+[numerics]
+cells = 64
+t_end = 2.0
+[output]
+times = [0.0, 1.0]
+"""
+
+
+def test_regolith_run_writes_phi_species_summary_and_the_mixture_figure(tmp_path, capsys):
+    import json
+
+    from regolith_ref.cli import main
+
+    path = tmp_path / "mixture.toml"
+    path.write_text(MIXTURE_SCENE)
+    out = tmp_path / "out"
+    assert main(["run", str(path), "--out", str(out), "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert sorted(p.name for p in out.iterdir()) == ["deposit.png", "mixture.png", "result.npz", "summary.json"]
+    assert summary["mass_shed_small"] > 0.0 and summary["mass_shed_big"] > 0.0
+    with np.load(out / "result.npz") as data:
+        assert data["phi"].shape == (3, 64) and data["shed_small"].size == data["shed_mass"].size
+    path.write_text(MIXTURE_SCENE.replace("eta = 0.0", "eta = 2.0"))
+    assert main(["run", str(path), "--out", str(tmp_path / "bad")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "mixture.eta must be in [0, 1]" in err[0] and not (tmp_path / "bad").exists()
