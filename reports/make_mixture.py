@@ -130,7 +130,10 @@ def main():
                   f"shed: {s['shed_fraction']:.2%} of the mass, {s['shed_fraction_small']:.2%} of the small "
                   f"and {s['shed_fraction_big']:.2%} of the big grains. The same scene without the mixture: "
                   f"t_final = {mono.summary['t_final']:.4g}, {mono.summary['steps']} steps, {mono_wall:.1f} s (the big "
-                  "grains' speed bound shortens Δt where η < 1; each step also carries q₃).", ""]
+                  "grains' speed bound shortens Δt where η < 1; each step also carries q₃). The bulk does not feel "
+                  "q₃ in (5.6), but the KT diffusion uses that larger local speed, so the deposits differ at the "
+                  f"scheme's resolution: {np.sum(np.abs(result.H[-1] - mono.H[-1])) / np.sum(mono.H[-1]):.2%} in L1 "
+                  "(with Φ̄ = 0 or 1 they agree bit for bit, `tests/solver/test_mixture.py`).", ""]
 
     lines += ["## The paper's claims and our verdicts", "",
               "**1. Big grains gather at the flow fronts** (§5.1: \"big grains accumulate at the front of",
