@@ -80,19 +80,26 @@ def _earth_pressure(grid, du):
 def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
     """The semi-discrete right-hand sides at (q₁, m), and of q₃ (5.6) for a mixture with
     profile parameter ``eta``; ``source`` = (s₁, s₂[, s₃]) added to (4.2)–(4.3)[, (5.6)]."""
-    limiter, theta = numerics
+    limiter, theta, variables = numerics
     eps, omega = grid.epsilon, grid.omega
     rest = m == 0.0
     any_rest = bool(rest.any())
 
-    d1, dm = slopes(q1, limiter, theta), slopes(m, limiter, theta)
+    u = balance.velocity_from_momentum(q1, m, grid.sqrt_g, q1_tol)
+    d1 = slopes(q1, limiter, theta)
     # Both sides of every face in one array (side, B, N): one kernel call per face quantity.
     q1_f = np.maximum(np.stack((q1 + 0.5 * d1, ahead(q1 - 0.5 * d1))), 0.0)
-    m_f = np.stack((m + 0.5 * dm, ahead(m - 0.5 * dm)))
+    if variables == "velocity":
+        # Limited ū₂ keeps every face velocity between its neighbours' (TVD), also at a wet/dry
+        # front where a limited m over a near-empty face q₁ is not bounded.
+        du = slopes(u, limiter, theta)
+        m_f = balance.momentum_from_velocity(q1_f, np.stack((u + 0.5 * du, ahead(u - 0.5 * du))), grid.sqrt_g_face)
+    else:
+        dm = slopes(m, limiter, theta)
+        m_f = np.stack((m + 0.5 * dm, ahead(m - 0.5 * dm)))
     if any_rest:
         rest_r = ahead(rest)
         m_f = np.where(rest & rest_r, 0.0, m_f)
-    u = balance.velocity_from_momentum(q1, m, grid.sqrt_g, q1_tol)
     k_face = _earth_pressure(grid, ahead(u) - u)
     u_f, m_f, f1, f2, p, a_f = balance.face_state(q1_f, m_f, grid.sqrt_g_face, grid.b1_face, grid.alpha, eps,
                                                   omega, k_face, q1_tol)

@@ -16,6 +16,7 @@ from regolith_ref.body import MU_E_MAX, MU_E_MIN
 
 LIMITERS = ("minmod", "mc", "none")
 INTEGRATORS = ("ssp-rk2", "ssp-rk3")
+VARIABLES = ("momentum", "velocity")
 
 
 class SceneError(ValueError):
@@ -59,6 +60,8 @@ class Scene:
     limiter: str = "minmod"
     theta: float = 1.0
     integrator: str = "ssp-rk2"
+    variables: str = "momentum"  # what the momentum equation reconstructs: m, or ū₂ (TVD at fronts)
+    preset: str | None = None  # the numerics preset the knobs came from (regolith_ref.presets)
     coriolis: bool = True
     curvature: bool = True
     pressure: bool = True
@@ -121,6 +124,8 @@ class Scene:
             for key, name in keys.items():
                 if key in entries:
                     values[name] = entries[key]
+        if "preset" in values:  # the preset's knobs, under those the scene gives itself
+            values = {**_preset(values["preset"]), **values}
         return cls(**values)
 
 
@@ -131,7 +136,7 @@ _TABLES = {
     "initial": {"kind": "kind", "H": "H", "nu0": "nu0", "amplitude": "amplitude", "width": "width",
                 "base": "base"},
     "numerics": {"cells": "cells", "t_end": "t_end", "cfl": "cfl", "limiter": "limiter", "theta": "theta",
-                 "integrator": "integrator"},
+                 "integrator": "integrator", "variables": "variables", "preset": "preset"},
     "physics": {"coriolis": "coriolis", "curvature": "curvature", "pressure": "pressure",
                 "shedding": "shedding"},
     "output": {"times": "output_times"},
@@ -150,6 +155,14 @@ def _initial(entries):
         raise SceneError(f"initial.{sorted(extra)[0]} does not apply to kind = {kind!r}: "
                          f"allowed keys are {', '.join(sorted(allowed))}")
     return Initial(**entries)
+
+
+def _preset(name):
+    from regolith_ref.presets import PRESETS
+
+    if not isinstance(name, str) or name not in PRESETS:
+        raise SceneError(f"numerics.preset must be one of {', '.join(PRESETS)} (got {name!r})")
+    return PRESETS[name]
 
 
 def _mixture(entries):
@@ -203,6 +216,10 @@ def _validate(scene):
     if scene.limiter not in LIMITERS:
         raise SceneError(f"numerics.limiter must be one of {', '.join(LIMITERS)} (got {scene.limiter!r})")
     _number(key("theta"), scene.theta, 1.0, 2.0)
+    if scene.preset is not None:
+        _preset(scene.preset)
+    if scene.variables not in VARIABLES:
+        raise SceneError(f"numerics.variables must be one of {', '.join(VARIABLES)} (got {scene.variables!r})")
     if scene.integrator not in INTEGRATORS:
         raise SceneError(f"numerics.integrator must be one of {', '.join(INTEGRATORS)} (got {scene.integrator!r})")
     for name in ("coriolis", "curvature", "pressure", "shedding"):

@@ -50,9 +50,9 @@ def solve(scene, source=None, initial_state=None, progress=None):
     scenes = [scene] if single else list(scene)
     if not scenes:
         return []
-    numerics = {(s.limiter, s.theta, s.integrator) for s in scenes}
+    numerics = {(s.limiter, s.theta, s.integrator, s.variables) for s in scenes}
     if len(numerics) != 1:
-        raise ValueError("a batch must share numerics.limiter, theta and integrator")
+        raise ValueError("a batch must share numerics.limiter, theta, integrator and variables")
     states = [initial_state] if single else (initial_state or [None] * len(scenes))
     results = _Run(scenes, source, states, progress).run()
     return results[0] if single else results
@@ -65,7 +65,7 @@ class _Run:
         self.grid = build_grid(scenes)
         self.source = source
         limiter, theta, integrator = scenes[0].limiter, scenes[0].theta, scenes[0].integrator
-        self.numerics = (limiter, theta)
+        self.numerics = (limiter, theta, scenes[0].variables)
         self.weights = SSP[integrator]
         q1, m = zip(*(make_initial_state(s, self.grid, b, mixture.bulk_state(state))
                       for b, (s, state) in enumerate(zip(scenes, states))))
@@ -137,6 +137,11 @@ class _Run:
             if not broken.any():
                 break
             self.rejected += broken
+            lost = broken & ~(np.isfinite(stage_speed) & (tau > 1e-12 * self.t.clip(1.0)))
+            if lost.any():  # a blow-up, not a stiff moment: say so rather than retry forever
+                b = int(np.nonzero(lost)[0][0])
+                raise FloatingPointError(f"scene {b}: the step size collapsed at t = {self.t[b]:.6g} (local speed "
+                                         f"{stage_speed[b]:.3g}); the state is leaving the model's range")
             tau = np.where(broken, self.cfl * self.grid.dnu / stage_speed, tau)
         live = active[:, None]
         self.q1 = np.where(live, q1, self.q1)

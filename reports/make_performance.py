@@ -1,0 +1,188 @@
+"""Regenerate reports/performance.md: the speed/accuracy trade of every numerical knob.
+
+    python reports/make_performance.py [--quick]
+
+1. Work-precision on the manufactured solution (every term on, tests/solver/mms.py): L1 error of
+   h at t = 1 against CPU time, for cells × limiter (minmod θ = 1, 1.5, MC, none) × integrator
+   (SSP-RK2, SSP-RK3) × CFL (0.2, 0.4).
+2. Work-precision on figure 10 (δ = φ = 0.1°, ω = 0.34, uniform H = 1, t = 100): L1 distance of
+   H to the equal-area equipotential (4.4), for cells × limiter × integrator at CFL 0.4 — an
+   error with a friction floor (reports/convergence.md and solver.md discuss it).
+3. The presets (``numerics.preset``) with their measured error and time.
+4. µs per cell-step (benchmarks/bench_solver.py, reports/data/benchmark.json) and the
+   shallow-water comparison with PyClaw (benchmarks/pyclaw_stoker.py, reports/pyclaw_stoker.md).
+CPU times are ``time.process_time`` on this machine; on a shared machine they still carry noise
+of tens of per cent, so read the diagrams for orders of magnitude and Pareto shape.
+"""
+
+import argparse
+import json
+import pathlib
+import platform
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+from regolith_ref import Scene, equipotential, solve  # noqa: E402
+from regolith_ref.presets import PRESETS  # noqa: E402
+from tests.solver.mms import exact, residual_source  # noqa: E402
+
+FIG = ROOT / "reports" / "figures" / "performance"
+# MC reconstructs ū₂ ("velocity"): with m it collapses Δt at dry fronts (figure 10, N = 64, t = 5:
+# 378 481 steps against 70), see the report.
+LIMITERS = (("minmod", 1.0), ("minmod", 1.5), ("mc", 2.0), ("none", 1.0))
+VARIABLES = {"mc": "velocity"}
+INTEGRATORS = ("ssp-rk2", "ssp-rk3")
+
+
+def _label(limiter, theta):
+    return f"minmod θ={theta:g}" if limiter == "minmod" else f"{limiter} ({VARIABLES.get(limiter, 'm')})"
+
+
+def mms_case(cells, limiter, theta, integrator, cfl, t_end=1.0):
+    scene = Scene(omega=0.34, delta_deg=4.0, cells=cells, t_end=t_end, limiter=limiter, theta=theta,
+                  integrator=integrator, cfl=cfl, variables=VARIABLES.get(limiter, "momentum"))
+    x = (np.arange(cells) + 0.5) * 2 * np.pi / cells
+    source, start = residual_source(scene), exact(scene, x, 0.0)
+    cpu = time.process_time()
+    r = solve(scene, source=source, initial_state=start)
+    cpu = time.process_time() - cpu
+    h = exact(scene, x, t_end)[0]
+    return {"error": float(np.mean(np.abs(r.h[-1] - h)) / np.mean(h)), "cpu_s": cpu, "steps": r.summary["steps"]}
+
+
+def fig10_case(cells, limiter, theta, integrator, cfl, t_end=100.0):
+    scene = Scene(omega=0.34, delta_deg=0.1, cells=cells, t_end=t_end, limiter=limiter, theta=theta,
+                  integrator=integrator, cfl=cfl, variables=VARIABLES.get(limiter, "momentum"))
+    cpu = time.process_time()
+    r = solve(scene)
+    cpu = time.process_time() - cpu
+    e = equipotential(scene)
+    return {"error": float(np.sum(np.abs(r.H[-1] - e.H)) / np.sum(e.H)), "cpu_s": cpu, "steps": r.summary["steps"]}
+
+
+def sweep(case, sizes, cfls):
+    rows = []
+    for limiter, theta in LIMITERS:
+        for integrator in INTEGRATORS:
+            for cfl in cfls:
+                for cells in sizes:
+                    row = case(cells, limiter, theta, integrator, cfl)
+                    row.update(cells=cells, limiter=limiter, theta=theta, integrator=integrator, cfl=cfl)
+                    rows.append(row)
+                    print(f"  {case.__name__} N={cells} {_label(limiter, theta)} {integrator} cfl={cfl}: "
+                          f"{row['error']:.3e} in {row['cpu_s']:.2f} s", file=sys.stderr)
+    return rows
+
+
+def pareto(rows):
+    """The rows no other row beats in both error and time."""
+    return [r for r in rows if not any(o["error"] < r["error"] and o["cpu_s"] < r["cpu_s"] for o in rows)]
+
+
+def diagram(rows, path, title):
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    for limiter, theta in LIMITERS:
+        for integrator, marker in zip(INTEGRATORS, "os"):
+            for cfl, fill in zip(sorted({r["cfl"] for r in rows}), ("none", "full")):
+                sel = [r for r in rows if (r["limiter"], r["theta"], r["integrator"], r["cfl"]) ==
+                       (limiter, theta, integrator, cfl)]
+                if not sel:
+                    continue
+                line, = ax.loglog([r["cpu_s"] for r in sel], [r["error"] for r in sel], marker=marker,
+                                  fillstyle=fill, lw=0.8, label=f"{_label(limiter, theta)}, {integrator}, cfl {cfl}")
+    front = sorted(pareto(rows), key=lambda r: r["cpu_s"])
+    ax.loglog([r["cpu_s"] for r in front], [r["error"] for r in front], "k--", lw=1.5, label="Pareto front")
+    ax.set_xlabel("CPU time (s)")
+    ax.set_ylabel("relative L1 error")
+    ax.set_title(title)
+    ax.legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def table(rows):
+    lines = ["| N | limiter | integrator | CFL | error | CPU (s) | steps | Pareto |", "|---|---|---|---|---|---|---|---|"]
+    front = pareto(rows)
+    for r in sorted(rows, key=lambda r: (r["cells"], r["limiter"], r["theta"], r["integrator"], r["cfl"])):
+        lines.append(f"| {r['cells']} | {_label(r['limiter'], r['theta'])} | {r['integrator']} | {r['cfl']} | "
+                     f"{r['error']:.3e} | {r['cpu_s']:.2f} | {r['steps']} | {'✓' if r in front else ''} |")
+    return "\n".join(lines)
+
+
+def preset_rows(quick):
+    rows = []
+    for name, knobs in PRESETS.items():
+        for cells in ((64, 128) if quick else (128, 256, 512)):
+            row = mms_case(cells, knobs["limiter"], knobs["theta"], knobs["integrator"], knobs["cfl"])
+            f10 = fig10_case(cells, knobs["limiter"], knobs["theta"], knobs["integrator"], knobs["cfl"],
+                             t_end=20.0 if quick else 100.0)
+            rows.append({"preset": name, "cells": cells, **knobs, "mms_error": row["error"], "mms_cpu_s": row["cpu_s"],
+                         "fig10_error": f10["error"], "fig10_cpu_s": f10["cpu_s"]})
+    return rows
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="small sizes (a smoke run of the script)")
+    args = parser.parse_args(argv)
+    FIG.mkdir(parents=True, exist_ok=True)
+    mms = sweep(mms_case, (32, 64) if args.quick else (64, 128, 256, 512), (0.2, 0.4))
+    f10 = sweep(lambda *a: fig10_case(*a, t_end=20.0 if args.quick else 100.0), (64,) if args.quick else (128, 256, 512), (0.4,))
+    diagram(mms, FIG / "work_precision_mms.png", "Manufactured solution, t = 1 (every term on)")
+    diagram(f10, FIG / "work_precision_fig10.png", "Figure 10, ω = 0.34, δ = 0.1°, t = 100: H vs (4.4)")
+    presets = preset_rows(args.quick)
+    bench = json.loads((ROOT / "reports" / "data" / "benchmark.json").read_text()) \
+        if (ROOT / "reports" / "data" / "benchmark.json").exists() else None
+    pyclaw = (ROOT / "reports" / "pyclaw_stoker.md").read_text() if (ROOT / "reports" / "pyclaw_stoker.md").exists() else ""
+    out = [
+        "_Generated by `python reports/make_performance.py` (and `python benchmarks/bench_solver.py`, "
+        "`python benchmarks/pyclaw_stoker.py`) — do not edit by hand._", "",
+        "# Performance: what each knob costs and buys", "",
+        f"Machine: {platform.machine()}, {__import__('os').cpu_count()} cores, CPython {platform.python_version()}, "
+        f"NumPy {np.__version__}; single-threaded NumPy, CPU time.", "",
+        "## Presets", "",
+        "`[numerics] preset = \"draft\" | \"standard\" | \"reference\"` sets the limiter, θ, integrator and CFL "
+        "(any of them given explicitly wins); `cells` stays the scene's choice. Chosen from the Pareto fronts below.", "",
+        "| preset | limiter | θ | integrator | CFL | N | MMS error | MMS CPU (s) | fig. 10 error | fig. 10 CPU (s) |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in presets:
+        out.append(f"| {r['preset']} | {r['limiter']} | {r['theta']:g} | {r['integrator']} | {r['cfl']} | {r['cells']} | "
+                   f"{r['mms_error']:.3e} | {r['mms_cpu_s']:.2f} | {r['fig10_error']:.3e} | {r['fig10_cpu_s']:.2f} |")
+    out += ["", "## Work-precision: manufactured solution", "",
+            "![MMS work-precision](figures/performance/work_precision_mms.png)", "", table(mms), "",
+            "## Work-precision: figure 10 against the equipotential", "",
+            "The figure-10 error has a floor set by the friction angle (δ = 0.1° holds any deposit whose "
+            "free-surface slope is within the Coulomb threshold), so past some N it stops falling whatever the knobs.", "",
+            "![fig10 work-precision](figures/performance/work_precision_fig10.png)", "", table(f10), ""]
+    if bench:
+        out += ["## µs per cell-step", "", f"`python benchmarks/bench_solver.py` on {bench['machine']}.", "",
+                "| N | batch | steps | µs/cell-step (CPU) | µs/cell-step (wall) |", "|---|---|---|---|---|"]
+        out += [f"| {r['cells']} | {r['batch']} | {r['steps']} | {r['us_per_cell_step_cpu']:.3f} | "
+                f"{r['us_per_cell_step_wall']:.3f} |" for r in bench["rows"]]
+        rest = bench["fig11a_to_rest"]
+        out += ["", f"Figure 11(a) at N = {rest['cells']} to rest (t = {rest['t_final']:.2f}, stopped = {rest['stopped']}, "
+                f"{rest['steps']} steps): {rest['cpu_s']:.2f} s CPU, {rest['wall_s']:.2f} s wall.", "",
+                "Targets from issue 4: ≤ 0.5 µs per cell-step for one scene at N = 1024, ≤ 0.25 µs for a batch "
+                "of 64, figure 11(a) at N = 1024 to rest in ≤ 15 s.", ""]
+    if pyclaw:
+        out += ["## The shallow-water core against PyClaw", "", pyclaw.split("\n", 1)[1] if pyclaw.startswith("#") else pyclaw]
+    path = ROOT / "reports" / "performance.md"
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text("\n".join(out) + "\n")
+    tmp.replace(path)
+    (ROOT / "reports" / "data").mkdir(exist_ok=True)
+    (ROOT / "reports" / "data" / "work_precision.json").write_text(json.dumps({"mms": mms, "fig10": f10, "presets": presets}, indent=1) + "\n")
+
+
+if __name__ == "__main__":
+    main()
