@@ -68,9 +68,9 @@ def fig10_case(cells, limiter, theta, integrator, cfl, t_end=100.0):
     return {"error": float(np.sum(np.abs(r.H[-1] - e.H)) / np.sum(e.H)), "cpu_s": cpu, "steps": r.summary["steps"]}
 
 
-def sweep(case, sizes, cfls):
+def sweep(case, sizes, cfls, limiters=LIMITERS):
     rows = []
-    for limiter, theta in LIMITERS:
+    for limiter, theta in limiters:
         for integrator in INTEGRATORS:
             for cfl in cfls:
                 for cells in sizes:
@@ -136,7 +136,10 @@ def main(argv=None):
     args = parser.parse_args(argv)
     FIG.mkdir(parents=True, exist_ok=True)
     mms = sweep(mms_case, (32, 64) if args.quick else (64, 128, 256, 512), (0.2, 0.4))
-    f10 = sweep(lambda *a: fig10_case(*a, t_end=20.0 if args.quick else 100.0), (64,) if args.quick else (128, 256, 512), (0.4,))
+    # Unlimited reconstruction is left out of figure 10: at its dry fronts it oscillates (measured at
+    # N = 128: L1 error 1.06 against 0.02 for minmod, in 51 s against 2 s).
+    f10 = sweep(lambda *a: fig10_case(*a, t_end=20.0 if args.quick else 100.0), (64,) if args.quick else (128, 256, 512),
+                (0.4,), limiters=[lt for lt in LIMITERS if lt[0] != "none"])
     diagram(mms, FIG / "work_precision_mms.png", "Manufactured solution, t = 1 (every term on)")
     diagram(f10, FIG / "work_precision_fig10.png", "Figure 10, ω = 0.34, δ = 0.1°, t = 100: H vs (4.4)")
     presets = preset_rows(args.quick)
@@ -162,7 +165,9 @@ def main(argv=None):
             "![MMS work-precision](figures/performance/work_precision_mms.png)", "", table(mms), "",
             "## Work-precision: figure 10 against the equipotential", "",
             "The figure-10 error has a floor set by the friction angle (δ = 0.1° holds any deposit whose "
-            "free-surface slope is within the Coulomb threshold), so past some N it stops falling whatever the knobs.", "",
+            "free-surface slope is within the Coulomb threshold), so past some N it stops falling whatever the knobs. "
+            "Unlimited reconstruction is not shown: at the dry fronts it oscillates (N = 128: L1 error 1.06 against "
+            "0.02 for minmod, 25× the time). MC runs reconstruct ū₂ (with m it collapses Δt at the fronts).", "",
             "![fig10 work-precision](figures/performance/work_precision_fig10.png)", "", table(f10), ""]
     if bench:
         out += ["## µs per cell-step", "", f"`python benchmarks/bench_solver.py` on {bench['machine']}.", "",
