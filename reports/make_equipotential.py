@@ -102,14 +102,19 @@ def main(argv=None):
     out += [f"| {v} | {n} | {u1:.2e} | {u2:.2e} | {d:.2e} |" for v, n, u1, u2, d in lake]
     out += ["", "**The scheme is not well balanced for the equipotential.** Neither reconstruction preserves "
             "the discrete lake at rest: the truncation error of the pressure gradient against gravity drives "
-            "a spurious velocity that falls with N (about first to second order) but does not vanish. "
+            "a spurious velocity that falls only slowly with N (max|ū₂| at t_end) while the L1 drift of H "
+            "falls at close to second order; neither vanishes. "
             "A reconstruction in the equilibrium variable C of (4.4)'s closed form, with the source written "
             "as a difference of equilibrium pressures, would make it exact; it is not implemented yet.", "",
             "## A uniform layer at ω = ω_th on a smooth body (δ = 0, N = 256, t = 20)", "",
             "| O(ε) pressure | max|ū₂| | max|H − 1| |", "|---|---|---|"]
     out += [f"| {'on' if p else 'off'} | {u:.2e} | {d:.2e} |" for p, u, d in th]
-    out += ["", "With b₂ ≡ 0 (up to the rounding of ω_th² − ω²) and the pressure off, nothing drives the layer: "
-            "any motion is the scheme's. With the pressure on, a uniform H is not an equilibrium at O(ε) "
+    out += ["", "With b₂ ≡ 0 (up to the rounding of ω_th² − ω², ~1e-16) and the pressure off, nothing physical "
+            "drives the layer, yet it does not stay at rest: the rounding gives every cell a momentum of ~1e-16, "
+            "which opens the faces, and the KT diffusion then smooths q₁ = √g H — not uniform — towards a "
+            "uniform q₁. That is the scheme's; exact rest at ω_th is not reached. A reconstruction in H fixes "
+            "this case (measured: ū₂ ~ 1e-15) but broke the coming to rest of figure 11(a), so it is not "
+            "shipped. With the pressure on, a uniform H is not an equilibrium at O(ε) "
             "(ψ = √g b₁ varies along the body), so the layer moves at O(ε) — the paper's statement is leading order.", ""]
     path = ROOT / "reports" / "equipotential.md"
     tmp = path.with_suffix(".tmp")
