@@ -164,6 +164,8 @@ A_nu = A1 * sp.cos(nu) ** 2 + A2 * sp.sin(nu) ** 2
 homogeneous = 1 / sp.sqrt(alpha * (A_nu - omega**2))
 particular = (omega_th_sq - omega**2) / (eps * alpha * A2_minus_A1)
 h_eq = C_eq * homogeneous + particular
+W_eq, P_eq = sp.symbols("W P", real=True)
+C_of_h = sp.solve(sp.Symbol("h", real=True) - (C_eq * W_eq + P_eq), C_eq)[0]
 coefficient = (beta / (2 * metric_g) + b1_printed.diff(nu) / (2 * b1_printed))
 log_derivative = sp.cancel(homogeneous.diff(nu) / homogeneous)
 assert vanishes((log_derivative + coefficient).subs(mu_e, mu), mu, nu)
@@ -311,6 +313,13 @@ EXPORTS = [
      "Discriminant of the frozen-ψ Jacobian; > 0 ⇔ strictly hyperbolic (ψ < 0 suffices)."),
     ("equipotential_depth", h_eq, (nu, mu_e, omega, eps, C_eq, A1, A2, A2_minus_A1, omega_th_sq),
      "Closed-form solution of the equipotential equation (4.4); C fixes the mass."),
+    ("equipotential_homogeneous", homogeneous, (nu, mu_e, omega, A1, A2),
+     "W(ν) = 1/√(α(A(ν) − ω²)): h_eq = C W + P, (4.4)."),
+    ("equipotential_particular", particular, (mu_e, omega, eps, A2_minus_A1, omega_th_sq),
+     "P = (ω_th² − ω²)/(εα(A₂ − A₁)), constant along the body: h_eq = C W + P, (4.4)."),
+    ("equipotential_depth_parts", C_eq * W_eq + P_eq, (C_eq, W_eq, P_eq), "h_eq = C W + P from its parts, (4.4)."),
+    ("equipotential_constant", C_of_h, (Hh, W_eq, P_eq),
+     "The C of the equipotential through depth h at a point with parts (W, P), (4.4) solved for C."),
     ("mixture_flux", printed_56, (Q1, Q2, Q3, GG, eps, omega, eta), "Small-grain flux of (5.6)."),
     ("small_flux", small_flux_m.subs(M, GG * F1_face), (Phi, F1_face, eta),
      "Small-grain flux (5.6) from the face's mass flux F₁ = m/g and Φ̄: F₁Φ̄(1 − (1 − η)(1 − Φ̄))."),

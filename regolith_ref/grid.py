@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from regolith_ref._generated import geometry, statics
+from regolith_ref._generated import balance, geometry, statics
 from regolith_ref.body import Body
 
 
@@ -38,6 +38,9 @@ class Grid:
     curvature: np.ndarray  # 1.0 or 0.0: the β sources
     pressure: np.ndarray  # 1.0 or 0.0: the O(ε) pressure source (P̄₁₁ + P̄₂₂)
     shedding: np.ndarray  # bool (B, 1)
+    eq_W: np.ndarray | None = None  # the equipotential's parts h = C W + P, for variables = "equilibrium"
+    eq_W_face: np.ndarray | None = None
+    eq_P: np.ndarray | None = None
 
 
 def build_grid(scenes):
@@ -60,7 +63,15 @@ def build_grid(scenes):
                       if s.pressure else 0.0)
     k_passive = column(lambda b, s: statics.earth_pressure_passive(math.radians(s.phi_deg), math.radians(s.delta_deg))
                        if s.pressure else 0.0)
+    equilibrium = {}
+    if scenes[0].variables == "equilibrium":
+        equilibrium = dict(
+            eq_W=rows(lambda b, s: balance.equipotential_homogeneous(nu, b.mu_e, s.omega, b.A1, b.A2)),
+            eq_W_face=rows(lambda b, s: balance.equipotential_homogeneous(nu_face, b.mu_e, s.omega, b.A1, b.A2)),
+            eq_P=column(lambda b, s: balance.equipotential_particular(b.mu_e, s.omega, s.epsilon, b.A2_minus_A1,
+                                                                      b.omega_th_sq)))
     return Grid(
+        **equilibrium,
         cells=cells, dnu=dnu, nu=nu, nu_face=nu_face,
         g=rows(lambda b, s: geometry.metric_g(nu, b.mu_e)),
         sqrt_g=rows(lambda b, s: geometry.sqrt_g(nu, b.mu_e)),

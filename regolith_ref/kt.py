@@ -86,9 +86,15 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
     any_rest = bool(rest.any())
 
     u = balance.velocity_from_momentum(q1, m, grid.sqrt_g, q1_tol)
-    d1 = slopes(q1, limiter, theta)
     # Both sides of every face in one array (side, B, N): one kernel call per face quantity.
-    q1_f = np.maximum(np.stack((q1 + 0.5 * d1, ahead(q1 - 0.5 * d1))), 0.0)
+    if variables == "equilibrium":
+        from regolith_ref import balanced  # the well-balanced option imports this module
+
+        plus, minus, C, balanced_cells, excess = balanced.face_masses(q1, grid, limiter, theta, q1_tol)
+        q1_f = np.maximum(np.stack((plus, ahead(minus))), 0.0)
+    else:
+        d1 = slopes(q1, limiter, theta)
+        q1_f = np.maximum(np.stack((q1 + 0.5 * d1, ahead(q1 - 0.5 * d1))), 0.0)
     if variables == "velocity":
         # Limited ū₂ keeps every face velocity between its neighbours' (TVD), also at a wet/dry
         # front where a limited m over a near-empty face q₁ is not bounded.
@@ -141,10 +147,15 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
         H2_in = np.where(closed, p_r, H2)  # the flux cell j + 1 sees at its left face
     # Δt still respects the closed faces' speeds: a resting layer may yield within the step.
     speed = np.max(a, axis=-1, keepdims=True)
+    if variables == "equilibrium":
+        speed = np.maximum(speed, np.max(excess * np.maximum(a, behind(a)), axis=-1, keepdims=True))
 
     k_cell = _earth_pressure(grid, ahead(u) - behind(u))
     u, psi, S, friction = balance.cell_terms(q1, m, grid.sqrt_g, grid.b1, grid.b2, grid.beta, grid.alpha, eps, omega,
                                              k_cell, grid.tan_delta, grid.curvature, grid.pressure, q1_tol)
+    if variables == "equilibrium":
+        D, S_rest = balanced.source_at_rest(q1, C, grid, q1_tol)
+        S = np.where(balanced_cells, (S - S_rest) + D, S)
     L1 = -(H1 - behind(H1)) / grid.dnu
     L2 = -(H2_out - behind(H2_in)) / grid.dnu + S
     if source is not None:

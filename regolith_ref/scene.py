@@ -16,7 +16,7 @@ from regolith_ref.body import MU_E_MAX, MU_E_MIN
 
 LIMITERS = ("minmod", "mc", "none")
 INTEGRATORS = ("ssp-rk2", "ssp-rk3")
-VARIABLES = ("momentum", "velocity")
+VARIABLES = ("momentum", "velocity", "equilibrium")
 
 
 class SceneError(ValueError):
@@ -157,6 +157,18 @@ def _initial(entries):
     return Initial(**entries)
 
 
+def _equilibrium_applies(scene):
+    """The well-balanced reconstruction needs the equipotential (4.4): |ω| < ω_sh, every term of it on."""
+    from regolith_ref.body import Body
+
+    omega_sh = Body(scene.mu_e).omega_sh
+    if not abs(scene.omega) < omega_sh:
+        raise SceneError(f"numerics.variables = \"equilibrium\" needs |rotation.omega| < omega_sh = {omega_sh:.6g} "
+                         f"(got {scene.omega!r})")
+    if not (scene.pressure and scene.curvature):
+        raise SceneError("numerics.variables = \"equilibrium\" needs physics.pressure = true and physics.curvature = true")
+
+
 def _preset(name):
     from regolith_ref.presets import PRESETS
 
@@ -220,6 +232,8 @@ def _validate(scene):
         _preset(scene.preset)
     if scene.variables not in VARIABLES:
         raise SceneError(f"numerics.variables must be one of {', '.join(VARIABLES)} (got {scene.variables!r})")
+    if scene.variables == "equilibrium":
+        _equilibrium_applies(scene)
     if scene.integrator not in INTEGRATORS:
         raise SceneError(f"numerics.integrator must be one of {', '.join(INTEGRATORS)} (got {scene.integrator!r})")
     for name in ("coriolis", "curvature", "pressure", "shedding"):

@@ -53,7 +53,7 @@ def delta_rows(cells, t_end):
 
 def lake_rows(sizes, t_end):
     rows = []
-    for variables in ("momentum", "velocity"):
+    for variables in ("momentum", "velocity", "equilibrium"):
         for cells in sizes:
             scene = Scene(omega=0.34, delta_deg=0.0, cells=cells, t_end=t_end, variables=variables,
                           output_times=(1.0,))
@@ -100,12 +100,15 @@ def main(argv=None):
     out += ["", "## Lake at rest (start at the equipotential, δ = 0, ω = 0.34)", "",
             "| reconstructed | N | max|ū₂| at t = 1 | max|ū₂| at t_end | L1 drift of H |", "|---|---|---|---|---|"]
     out += [f"| {v} | {n} | {u1:.2e} | {u2:.2e} | {d:.2e} |" for v, n, u1, u2, d in lake]
-    out += ["", "**The scheme is not well balanced for the equipotential.** Neither reconstruction preserves "
-            "the discrete lake at rest: the truncation error of the pressure gradient against gravity drives "
-            "a spurious velocity that falls only slowly with N (max|ū₂| at t_end) while the L1 drift of H "
-            "falls at close to second order; neither vanishes. "
-            "A reconstruction in the equilibrium variable C of (4.4)'s closed form, with the source written "
-            "as a difference of equilibrium pressures, would make it exact; it is not implemented yet.", "",
+    out += ["", "**The plain scheme is not well balanced for the equipotential.** With m or ū₂ reconstructed "
+            "the truncation error of the pressure gradient against gravity drives a spurious velocity that "
+            "falls only slowly with N (max|ū₂| at t_end) while the L1 drift of H falls at close to second "
+            "order; neither vanishes. `numerics.variables = \"equilibrium\"` (regolith_ref/balanced.py) "
+            "reconstructs the depth through the constant C of (4.4)'s closed form and writes the source at rest "
+            "as a difference of the cell's own equilibrium pressures: the deposit is then a discrete steady "
+            "state, exactly (the rows with 0: the run stops at t = 0, `tests/solver/test_balanced.py`). "
+            "It costs steps in moving flows (a thin front cell shortens Δt; see its docstring), so it is an "
+            "option, not the default.", "",
             "## A uniform layer at ω = ω_th on a smooth body (δ = 0, N = 256, t = 20)", "",
             "| O(ε) pressure | max|ū₂| | max|H − 1| |", "|---|---|---|"]
     out += [f"| {'on' if p else 'off'} | {u:.2e} | {d:.2e} |" for p, u, d in th]

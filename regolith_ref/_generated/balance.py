@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_state", "cell_terms", "vertical_extent"]
+__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_state", "cell_terms", "vertical_extent"]
 
 
 def velocity_from_state(q1, q2, g, epsilon, omega):
@@ -116,6 +116,38 @@ def equipotential_depth(nu, mu_e, omega, epsilon, C, A1, A2, A2_minus_A1, omega_
     _x1 = numpy.cosh(mu_e)
     _x2 = omega**2
     return C/(numpy.sqrt(_x0)*numpy.sqrt(_x1)*numpy.sqrt(A1*numpy.cos(nu)**2 + A2*numpy.sin(nu)**2 - _x2)) + (-_x2 + omega_th_sq)/(A2_minus_A1*_x0*_x1*epsilon)
+
+
+def equipotential_homogeneous(nu, mu_e, omega, A1, A2):
+    """W(ν) = 1/√(α(A(ν) − ω²)): h_eq = C W + P, (4.4).
+
+    Operations: 20.
+    """
+    return 1/(numpy.sqrt(A1*numpy.cos(nu)**2 + A2*numpy.sin(nu)**2 - omega**2)*numpy.sqrt(numpy.sinh(mu_e))*numpy.sqrt(numpy.cosh(mu_e)))
+
+
+def equipotential_particular(mu_e, omega, epsilon, A2_minus_A1, omega_th_sq):
+    """P = (ω_th² − ω²)/(εα(A₂ − A₁)), constant along the body: h_eq = C W + P, (4.4).
+
+    Operations: 8.
+    """
+    return (-omega**2 + omega_th_sq)/(A2_minus_A1*epsilon*numpy.sinh(mu_e)*numpy.cosh(mu_e))
+
+
+def equipotential_depth_parts(C, W, P):
+    """h_eq = C W + P from its parts, (4.4).
+
+    Operations: 2.
+    """
+    return C*W + P
+
+
+def equipotential_constant(h, W, P):
+    """The C of the equipotential through depth h at a point with parts (W, P), (4.4) solved for C.
+
+    Operations: 2.
+    """
+    return (-P + h)/W
 
 
 def mixture_flux(q1, q2, q3, g, epsilon, omega, eta):

@@ -1,0 +1,69 @@
+"""Well-balanced reconstruction for the equipotential (4.4): ``numerics.variables = "equilibrium"``.
+
+The frictionless rest states of (4.3) with k = 1 are h = C W(ν) + P, with W and the constant P of
+the closed form (derivation/balance.py). In a wet cell the depth is reconstructed through C: C_j
+from h_j, limited slopes of C, face depths C W + P at the faces. The source of (4.3) at rest is
+replaced by the difference of the face pressures of the cell's own equilibrium (k = 1),
+
+    S_j → S_j − S_j(m = 0, k = 1) + [p(C_j, ν_{j+½}) − p(C_j, ν_{j−½})]/Δν,
+
+consistent to O(Δν²) for any state, and such that an equipotential deposit at rest is a discrete
+steady state: its faces are closed, each cell feels its own face pressures, and they cancel the
+replaced source to round-off (exactly for φ = 0, where k = 1). Dry cells, and cells whose
+equilibrium faces would average above EXCESS_MAX q₁, keep the q₁ reconstruction.
+
+Cost: a thin cell at a moving front can hold a large excess, and Δt follows it — measured on
+figure 11(a)'s layer at N = 128 to t = 10: 65 160 steps against 249 for the plain scheme. The
+option is for near-equilibrium studies (the lake at rest, figure 10), not for general runs.
+"""
+
+import numpy as np
+
+from regolith_ref._generated import balance
+from regolith_ref.kt import ahead, behind, slopes
+
+# The largest face-mean excess (q₁⁺ + q₁⁻)/(2q₁) a balanced cell may have: the step answers to it,
+# so it bounds how much a shoreline cell can shorten Δt; beyond it the cell falls back.
+EXCESS_MAX = 16.0
+
+
+def face_masses(q1, grid, limiter, theta, q1_tol):
+    """(q₁ at each cell's right face, at its left face, C, the cells reconstructed through C, the
+    factor on their speed that keeps q₁ ≥ 0)."""
+    C = balance.equipotential_constant(balance.depth_from_mass(q1, grid.g), grid.eq_W, grid.eq_P)
+    dC = slopes(C, limiter, theta)
+    # C of a discrete equipotential is constant only to round-off: a slope at that level is noise,
+    # and would leave a 1e-17 residual that sets the whole layer moving (δ = 0 has no friction).
+    dC = np.where(np.abs(dC) <= 64 * np.finfo(float).eps * np.abs(C), 0.0, dC)
+    plus = balance.mass_from_depth(balance.equipotential_depth_parts(C + 0.5 * dC, grid.eq_W_face, grid.eq_P),
+                                   grid.g_face)
+    minus = balance.mass_from_depth(balance.equipotential_depth_parts(C - 0.5 * dC, behind(grid.eq_W_face),
+                                                                      grid.eq_P), behind(grid.g_face))
+    # A wet cell at the shoreline keeps its equilibrium faces too (clipped at h = 0, as the deposit
+    # is), so the discrete equipotential is balanced up to its edge. Its face mean may exceed q₁:
+    # by ``excess`` = (q₁⁺ + q₁⁻)/(2q₁) ≤ EXCESS_MAX (else the cell falls back), and the step then answers to
+    # excess × its speed, which keeps q₁ ≥ 0 (KT's positivity argument with a face mean ≠ q₁).
+    plus, minus = np.maximum(plus, 0.0), np.maximum(minus, 0.0)
+    wet = q1 > q1_tol
+    excess = np.where(wet, (plus + minus) / np.where(wet, 2.0 * q1, 1.0), 1.0)
+    use = wet & (excess <= EXCESS_MAX)
+    d1 = slopes(q1, limiter, theta)
+    return (np.where(use, plus, q1 + 0.5 * d1), np.where(use, minus, q1 - 0.5 * d1), C, use,
+            np.where(use, np.maximum(excess, 1.0), 1.0))
+
+
+def source_at_rest(q1, C, grid, q1_tol):
+    """[p(C, ν_{j+½}) − p(C, ν_{j−½})]/Δν − S(q₁, m = 0) with k = 1: added to the cell source."""
+    eps, omega = grid.epsilon, grid.omega
+    one = np.ones_like(grid.epsilon)
+    q1_plus = balance.mass_from_depth(balance.equipotential_depth_parts(C, grid.eq_W_face, grid.eq_P), grid.g_face)
+    q1_minus = balance.mass_from_depth(balance.equipotential_depth_parts(C, behind(grid.eq_W_face), grid.eq_P),
+                                       behind(grid.g_face))
+    zero = np.zeros_like(q1)
+    p_plus = balance.face_state(np.maximum(q1_plus, 0.0), zero, grid.sqrt_g_face, grid.b1_face, grid.alpha, eps,
+                                omega, one, q1_tol)[4]
+    p_minus = balance.face_state(np.maximum(q1_minus, 0.0), zero, behind(grid.sqrt_g_face), behind(grid.b1_face),
+                                 grid.alpha, eps, omega, one, q1_tol)[4]
+    S_rest = balance.cell_terms(q1, zero, grid.sqrt_g, grid.b1, grid.b2, grid.beta, grid.alpha, eps, omega, one,
+                                grid.tan_delta, grid.curvature, grid.pressure, q1_tol)[2]
+    return (p_plus - p_minus) / grid.dnu, S_rest
