@@ -63,8 +63,10 @@ def main():
         "(q₁ < 10⁻⁶ of the mean) without momentum.",
         "",
         "**Not yet at rest.** The near-frictionless figure-10 layers (δ = 0.1°) still slosh at t_end; their",
-        "deposit is within a few per cent of the equipotential. Figure 12(b) at ω = 1.05 keeps shedding",
-        "and moving. The scheme is not well balanced for the equipotential (issue 4 measures and fixes it).",
+        "deposit is within a few per cent of the equipotential. Scenes above ω_sh or at small δ (12(b),",
+        "13(b), 15, 16, 17(b), 18(b)) keep a small fraction moving or shedding at t_end. The default scheme is",
+        "not well balanced for the equipotential; reports/equipotential.md measures it and the",
+        "`variables = \"equilibrium\"` option that is.",
         "",
     ]
     for name, *_ in rows:
