@@ -49,6 +49,7 @@ BASE = {
     "q3": _floats(0.0, 1.0), "g": _floats(1e-4, 5.0), "psi": _floats(-5.0, 1.0),
     "epsilon": _floats(1e-4, 0.1), "k": _floats(0.1, 5.0), "sigma": st.sampled_from([-1.0, 1.0]), "sign": st.sampled_from([-1.0, 1.0]),
     "c_curv": st.sampled_from([0.0, 1.0]), "c_pres": st.sampled_from([0.0, 1.0]),
+    "W": _floats(1e-2, 10.0), "P": _floats(-100.0, 100.0),
     "sqrt_g": _floats(1e-2, 3.0), "b2": _floats(-3.0, 3.0), "beta_": _floats(-0.5, 0.5),
     "alpha": _floats(1e-3, 1e3), "m": _floats(-10.0, 10.0), "L1": _floats(-10.0, 10.0),
     "L2": _floats(-10.0, 10.0), "q1_tol": _floats(1e-12, 1e-3), "eta": _floats(0.0, 1.0), "C": _floats(-5.0, 5.0),
