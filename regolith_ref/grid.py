@@ -43,6 +43,12 @@ class Grid:
     eq_P: np.ndarray | None = None
 
 
+def _at_omega_th(body, omega):
+    """ω² within rounding of ω_th² (no double squares to it exactly): b₂ ∝ ω_th² − ω² is then zero,
+    not the 1e-17 of the rounding, which would set a frictionless layer at ω_th moving (§3.2)."""
+    return abs(omega * omega - body.omega_th_sq) <= 4 * np.finfo(float).eps * body.omega_th_sq
+
+
 def build_grid(scenes):
     """The grid of a batch of scenes that share ``cells``."""
     cells = scenes[0].cells
@@ -77,7 +83,7 @@ def build_grid(scenes):
         sqrt_g=rows(lambda b, s: geometry.sqrt_g(nu, b.mu_e)),
         beta=rows(lambda b, s: geometry.beta(nu) * np.ones_like(nu)),
         b1=rows(lambda b, s: b.b1(nu, s.omega)),
-        b2=rows(lambda b, s: b.b2(nu, s.omega)),
+        b2=rows(lambda b, s: b.b2(nu, s.omega) if not _at_omega_th(b, s.omega) else np.zeros_like(nu)),
         g_face=rows(lambda b, s: geometry.metric_g(nu_face, b.mu_e)),
         sqrt_g_face=rows(lambda b, s: geometry.sqrt_g(nu_face, b.mu_e)),
         b1_face=rows(lambda b, s: b.b1(nu_face, s.omega)),

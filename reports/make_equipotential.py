@@ -71,7 +71,8 @@ def omega_th_rows(cells, t_end):
     for pressure in (False, True):
         scene = Scene(omega=body.omega_th, delta_deg=0.0, cells=cells, t_end=t_end, pressure=pressure)
         r = solve(scene)
-        rows.append((pressure, float(np.max(np.abs(r.u[-1]))), float(np.max(np.abs(r.H[-1] - 1.0)))))
+        rows.append((pressure, float(np.max(np.abs(r.u[-1]))), float(np.max(np.abs(r.H[-1] - 1.0))),
+                     r.summary["t_final"]))
     return rows
 
 
@@ -79,7 +80,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
     args = parser.parse_args(argv)
-    sizes = (128, 256) if args.quick else (256, 512, 1024, 2048)
+    sizes = (128, 256) if args.quick else (256, 512, 1024, 2048, 4096)
     t_end = 50.0 if args.quick else 200.0
     f10 = fig10_rows(sizes, t_end)
     dl = delta_rows(128 if args.quick else 512, t_end)
@@ -110,14 +111,12 @@ def main(argv=None):
             "It costs steps in moving flows (a thin front cell shortens Δt; see its docstring), so it is an "
             "option, not the default.", "",
             "## A uniform layer at ω = ω_th on a smooth body (δ = 0, N = 256, t = 20)", "",
-            "| O(ε) pressure | max|ū₂| | max|H − 1| |", "|---|---|---|"]
-    out += [f"| {'on' if p else 'off'} | {u:.2e} | {d:.2e} |" for p, u, d in th]
-    out += ["", "With b₂ ≡ 0 (up to the rounding of ω_th² − ω², ~1e-16) and the pressure off, nothing physical "
-            "drives the layer, yet it does not stay at rest: the rounding gives every cell a momentum of ~1e-16, "
-            "which opens the faces, and the KT diffusion then smooths q₁ = √g H — not uniform — towards a "
-            "uniform q₁. That is the scheme's; exact rest at ω_th is not reached. A reconstruction in H fixes "
-            "this case (measured: ū₂ ~ 1e-15) but broke the coming to rest of figure 11(a), so it is not "
-            "shipped. With the pressure on, a uniform H is not an equilibrium at O(ε) "
+            "| O(ε) pressure | max|ū₂| | max|H − 1| | t_final (0: at rest from the start) |", "|---|---|---|---|"]
+    out += [f"| {'on' if p else 'off'} | {u:.2e} | {d:.2e} | {tf:.4g} |" for p, u, d, tf in th]
+    out += ["", "b₂ ∝ ω_th² − ω² is zero at ω_th; no double squares exactly to ω_th², so the grid takes b₂ = 0 "
+            "when ω² is within rounding of ω_th² (regolith_ref/grid.py). With the O(ε) pressure off (the "
+            "leading-order model) the layer is then exactly at rest: the run stops at t = 0 "
+            "(tests/solver/test_balanced.py). With the pressure on, a uniform H is not an equilibrium at O(ε) "
             "(ψ = √g b₁ varies along the body), so the layer moves at O(ε) — the paper's statement is leading order.", ""]
     path = ROOT / "reports" / "equipotential.md"
     tmp = path.with_suffix(".tmp")

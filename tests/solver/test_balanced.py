@@ -53,3 +53,15 @@ def test_the_option_needs_the_equipotential():
         Scene(omega=1.2, variables="equilibrium")
     with pytest.raises(SceneError, match="needs physics.pressure = true"):
         Scene(pressure=False, variables="equilibrium")
+
+
+def test_a_layer_on_a_smooth_body_at_omega_th_stays_exactly_at_rest():
+    """b₂ ≡ 0 at ω = ω_th (§3.2): with the O(ε) pressure off (the leading-order model) a uniform
+    frictionless layer is at rest, bit for bit. With the pressure on it is not an equilibrium at O(ε)
+    (ψ varies along the body) and moves (reports/equipotential.md)."""
+    from regolith_ref import Body
+
+    scene = Scene(omega=Body(0.4).omega_th, delta_deg=0.0, cells=256, t_end=20.0, pressure=False)
+    r = solve(scene)
+    assert r.summary["stopped"] and r.summary["t_final"] == 0.0
+    assert np.array_equal(r.H[-1], r.H[0]) and np.all(r.u == 0.0)
