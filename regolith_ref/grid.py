@@ -6,7 +6,7 @@ leading batch axis (B, N), per-scene constants are (B, 1). Physics switches ente
 coefficients, so the time loop never branches on them.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 import math
 
 import numpy as np
@@ -41,6 +41,13 @@ class Grid:
     eq_W: np.ndarray | None = None  # the equipotential's parts h = C W + P, for variables = "equilibrium"
     eq_W_face: np.ndarray | None = None
     eq_P: np.ndarray | None = None
+
+
+def grid_rows(grid, rows):
+    """The grid of the scenes ``rows`` (a slice) of a batch: every per-scene array sliced."""
+    per_scene = {f.name: getattr(grid, f.name)[rows] for f in fields(grid)
+                 if isinstance(getattr(grid, f.name), np.ndarray) and getattr(grid, f.name).ndim == 2}
+    return replace(grid, **per_scene)
 
 
 def _at_omega_th(body, omega):

@@ -17,6 +17,7 @@ A scene stops early when every cell rests (m = 0) and every cell's driving force
 friction bound: the state is then a fixed point of the scheme, so nothing changes afterwards.
 """
 
+from dataclasses import fields
 import math
 
 import numpy as np
@@ -24,9 +25,9 @@ import numpy as np
 from regolith_ref import mixture
 from regolith_ref._generated import balance
 from regolith_ref.friction import clamp
-from regolith_ref.grid import build_grid
+from regolith_ref.grid import build_grid, grid_rows
 from regolith_ref.initial import initial_state as make_initial_state
-from regolith_ref.kt import tendencies
+from regolith_ref.kt import Tendencies, tendencies
 from regolith_ref.result import Result
 from regolith_ref.scene import Scene
 from regolith_ref.shedding import Ledger, shed
@@ -36,6 +37,9 @@ from regolith_ref.timestepping import POSITIVITY_CFL, SSP
 # momentum, and their velocity is desingularised (Kurganov & Petrova 2007). A layer 1e-6 of the
 # mean is far below what a deposit plot resolves, and stops films of it creeping forever.
 DRY_FRACTION = 1e-6
+# Cells per operator call in a large batch (benchmarks/bench_solver.py: a (2, B, N) face array of
+# this size still fits the cache of the machine in reports/performance.md).
+BLOCK_CELLS = 8192
 
 
 def solve(scene, source=None, initial_state=None, progress=None):
@@ -90,13 +94,25 @@ class _Run:
         self.t_final = np.zeros(B)
         self.steps = np.zeros(B, int)
         self.rejected = np.zeros(B, int)
+        rows = max(1, BLOCK_CELLS // self.grid.cells)
+        self.blocks = [(slice(i, i + rows), grid_rows(self.grid, slice(i, i + rows))) for i in range(0, B, rows)] \
+            if B > rows else [(slice(None), self.grid)]
 
     def _tendencies(self, q1, m, t, q3=None):
         source = None
         if self.source is not None:
             parts = zip(*(self.source(self.grid.nu, float(tb)) for tb in t))
             source = tuple(np.asarray(s, float).reshape(q1.shape) for s in parts)
-        return tendencies(q1, m, self.grid, self.numerics, self.q1_tol, source, q3, self.eta)
+        if len(self.blocks) == 1:
+            return tendencies(q1, m, self.grid, self.numerics, self.q1_tol, source, q3, self.eta)
+        # A large batch goes through in blocks of rows: the operator's ~100 temporaries per call
+        # then stay in cache. Rows never mix, so the result is the same bit for bit.
+        parts = [tendencies(q1[rows], m[rows], grid, self.numerics, self.q1_tol[rows],
+                            None if source is None else tuple(x[rows] for x in source),
+                            None if q3 is None else q3[rows], None if self.eta is None else self.eta[rows])
+                 for rows, grid in self.blocks]
+        return Tendencies(**{f.name: None if getattr(parts[0], f.name) is None else
+                             np.concatenate([getattr(p, f.name) for p in parts]) for f in fields(Tendencies)})
 
     def run(self):
         u, psi = self._cell_pressure()
