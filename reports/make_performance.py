@@ -170,7 +170,9 @@ def main(argv=None):
             "0.02 for minmod, 25× the time). MC runs reconstruct ū₂ (with m it collapses Δt at the fronts).", "",
             "![fig10 work-precision](figures/performance/work_precision_fig10.png)", "", table(f10), ""]
     if bench:
-        out += ["## µs per cell-step", "", f"`python benchmarks/bench_solver.py` on {bench['machine']}.", "",
+        m = bench["machine"]
+        out += ["## µs per cell-step", "", f"`python benchmarks/bench_solver.py` on {m['machine']}, {m['cpus']} cores, "
+                f"Python {m['python']}, NumPy {m['numpy']}.", "",
                 "| N | batch | steps | µs/cell-step (CPU) | µs/cell-step (wall) |", "|---|---|---|---|---|"]
         out += [f"| {r['cells']} | {r['batch']} | {r['steps']} | {r['us_per_cell_step_cpu']:.3f} | "
                 f"{r['us_per_cell_step_wall']:.3f} |" for r in bench["rows"]]
