@@ -17,6 +17,10 @@ leaves it, so a static deposit neither erodes nor leaks films; it loses mass onl
 A dry cell beside a moving one is a wet/dry front and keeps the full central flux. Friction is not in this operator: it is
 returned as its bound f = q₁|ψ| tan δ for the clamp in ``friction``.
 
+The reconstructed variables are ``numerics.variables``: q₁ and m (default), q₁ and ū₂
+("velocity", TVD in the face velocity), or the equipotential constant C and m ("equilibrium",
+well balanced for (4.4), in ``balanced``).
+
 A binary mixture (§5) adds the small-grain mass q₃ through the same faces and rules; its
 reconstruction and the species' speeds are in ``mixture``.
 """
