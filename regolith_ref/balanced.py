@@ -27,6 +27,14 @@ from regolith_ref.kt import ahead, behind, slopes
 EXCESS_MAX = 16.0
 
 
+def _equilibrium_masses(C_right, C_left, grid):
+    """q₁ of the equipotential C W + P at each cell's right face (with C_right) and left face (C_left)."""
+    right = balance.mass_from_depth(balance.equipotential_depth_parts(C_right, grid.eq_W_face, grid.eq_P), grid.g_face)
+    left = balance.mass_from_depth(balance.equipotential_depth_parts(C_left, behind(grid.eq_W_face), grid.eq_P),
+                                   behind(grid.g_face))
+    return right, left
+
+
 def face_masses(q1, grid, limiter, theta, q1_tol):
     """(q₁ at each cell's right face, at its left face, C, the cells reconstructed through C, the
     factor on their speed that keeps q₁ ≥ 0)."""
@@ -35,10 +43,7 @@ def face_masses(q1, grid, limiter, theta, q1_tol):
     # C of a discrete equipotential is constant only to round-off: a slope at that level is noise,
     # and would leave a 1e-17 residual that sets the whole layer moving (δ = 0 has no friction).
     dC = np.where(np.abs(dC) <= 64 * np.finfo(float).eps * np.abs(C), 0.0, dC)
-    plus = balance.mass_from_depth(balance.equipotential_depth_parts(C + 0.5 * dC, grid.eq_W_face, grid.eq_P),
-                                   grid.g_face)
-    minus = balance.mass_from_depth(balance.equipotential_depth_parts(C - 0.5 * dC, behind(grid.eq_W_face),
-                                                                      grid.eq_P), behind(grid.g_face))
+    plus, minus = _equilibrium_masses(C + 0.5 * dC, C - 0.5 * dC, grid)
     # A wet cell at the shoreline keeps its equilibrium faces too (clipped at h = 0, as the deposit
     # is), so the discrete equipotential is balanced up to its edge. Its face mean may exceed q₁:
     # by ``excess`` = (q₁⁺ + q₁⁻)/(2q₁) ≤ EXCESS_MAX (else the cell falls back), and the step then answers to
@@ -56,9 +61,7 @@ def source_at_rest(q1, C, grid, q1_tol):
     """[p(C, ν_{j+½}) − p(C, ν_{j−½})]/Δν − S(q₁, m = 0) with k = 1: added to the cell source."""
     eps, omega = grid.epsilon, grid.omega
     one = np.ones_like(grid.epsilon)
-    q1_plus = balance.mass_from_depth(balance.equipotential_depth_parts(C, grid.eq_W_face, grid.eq_P), grid.g_face)
-    q1_minus = balance.mass_from_depth(balance.equipotential_depth_parts(C, behind(grid.eq_W_face), grid.eq_P),
-                                       behind(grid.g_face))
+    q1_plus, q1_minus = _equilibrium_masses(C, C, grid)
     zero = np.zeros_like(q1)
     p_plus = balance.face_state(np.maximum(q1_plus, 0.0), zero, grid.sqrt_g_face, grid.b1_face, grid.alpha, eps,
                                 omega, one, q1_tol)[4]

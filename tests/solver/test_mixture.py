@@ -18,6 +18,7 @@ from regolith_ref import Body, Initial, Scene, SceneError, solve
 from regolith_ref._generated import statics
 from regolith_ref.scene import Mixture
 from regolith_ref.solver import _Run
+from tests.solver.symmetry import mirrored
 
 
 @st.composite
@@ -152,12 +153,7 @@ def test_a_layer_of_one_species_is_the_mono_disperse_run(scene, fraction):
 @given(mixture_scenes(shedding=False))
 def test_mirror_symmetry(scene):
     """ν → −ν with ω → −ω and ū → −ū maps mixture solutions to mixture solutions."""
-    init = scene.initial
-    mirrored = scene.replace(omega=-scene.omega,
-                             initial=init if init.kind == "uniform" else
-                             Initial(kind="dune", nu0=2 * math.pi - init.nu0, amplitude=init.amplitude,
-                                     width=init.width, base=init.base))
-    a, b = solve(scene), solve(mirrored)
+    a, b = solve(scene), solve(mirrored(scene))
     scale = float(np.max(a.H)) + 1e-300
     assert np.max(np.abs(a.H - b.H[:, ::-1])) <= 1e-9 * scale
     assert np.max(np.abs(a.phi * a.q1 - (b.phi * b.q1)[:, ::-1])) <= 1e-9 * float(np.max(a.q1))

@@ -13,6 +13,7 @@ from regolith_ref.friction import clamp
 from regolith_ref.grid import build_grid
 from regolith_ref.kt import tendencies
 from regolith_ref.solver import _Run
+from tests.solver.symmetry import mirrored
 
 
 @st.composite
@@ -50,12 +51,7 @@ def test_mass_is_conserved_or_ledgered_and_depth_stays_nonnegative(scene):
 @given(scenes(shedding=False))
 def test_mirror_symmetry(scene):
     """ν → −ν with ω → −ω and ū → −ū maps solutions to solutions (cell j ↔ N − 1 − j)."""
-    init = scene.initial
-    mirrored = scene.replace(omega=-scene.omega,
-                             initial=init if init.kind == "uniform" else
-                             Initial(kind="dune", nu0=2 * math.pi - init.nu0, amplitude=init.amplitude,
-                                     width=init.width, base=init.base))
-    a, b = solve(scene), solve(mirrored)
+    a, b = solve(scene), solve(mirrored(scene))
     scale = float(np.max(a.H)) + 1e-300
     assert np.max(np.abs(a.H - b.H[:, ::-1])) <= 1e-9 * scale
     assert np.max(np.abs(a.u + b.u[:, ::-1])) <= 1e-9 * (float(np.max(np.abs(a.u))) + 1e-12)
