@@ -14,7 +14,9 @@ import sys
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.precedence import PRECEDENCE
 
+from derivation.program import Program
 from derivation.special import SCIPY_NAMES
 
 NOTEBOOKS = ("geometry", "gravity", "statics", "balance", "shallow_water", "mms")
@@ -74,8 +76,34 @@ class KernelPrinter(NumPyPrinter):
         return f"numpy.where({x} == 0, 1.0, {x})"
 
 
+class ProgramPrinter(KernelPrinter):
+    """A ``Program``'s steps as written: x − y as one subtraction, not −y + x."""
+
+    def _print_Add(self, expr, order=None):
+        terms = expr.args
+        if len(terms) == 2:
+            negative = [t for t in terms if t.could_extract_minus_sign()]
+            if len(negative) == 1:
+                positive = terms[0] if terms[1] is negative[0] else terms[1]
+                return f"{self._print(positive)} - {self.parenthesize(-negative[0], PRECEDENCE['Add'], strict=True)}"
+        return super()._print_Add(expr, order=order)
+
+
+def render_program(name, program, args, doc):
+    """One generated function from a ``Program``: its steps in order, then its results."""
+    printer = ProgramPrinter({"fully_qualified_modules": True, "inline": True})
+    ops = sum(sp.count_ops(e) for _, e in program.steps)
+    lines = [f"def {name}({', '.join(str(a) for a in args)}):", f'    """{doc}', "", f"    Operations: {ops}.", '    """']
+    lines += [f"    {lhs} = {printer.doprint(rhs)}" for lhs, rhs in program.steps]
+    values = ", ".join(str(s) for s in program.results)
+    lines.append(f"    return ({values})" if len(program.results) > 1 else f"    return {values}")
+    return "\n".join(lines) + "\n"
+
+
 def render_function(name, exprs, args, doc, printer):
     """One generated function: CSE'd assignments, then the return value(s)."""
+    if isinstance(exprs, Program):
+        return render_program(name, exprs, args, doc)
     many = isinstance(exprs, tuple)
     exprs = list(exprs) if many else [exprs]
     replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("_x"), order="canonical")

@@ -63,10 +63,10 @@ def source_at_rest(q1, C, grid, q1_tol):
     one = np.ones_like(grid.epsilon)
     q1_plus, q1_minus = _equilibrium_masses(C, C, grid)
     zero = np.zeros_like(q1)
-    p_plus = balance.face_state(np.maximum(q1_plus, 0.0), zero, grid.sqrt_g_face, grid.b1_face, grid.alpha, eps,
-                                omega, one, q1_tol)[4]
-    p_minus = balance.face_state(np.maximum(q1_minus, 0.0), zero, behind(grid.sqrt_g_face), behind(grid.b1_face),
-                                 grid.alpha, eps, omega, one, q1_tol)[4]
-    S_rest = balance.cell_terms(q1, zero, grid.sqrt_g, grid.b1, grid.b2, grid.beta, grid.alpha, eps, omega, one,
-                                grid.tan_delta, grid.curvature, grid.pressure, q1_tol)[2]
+    face = (grid.inv_g_face, grid.alpha_g2_face, grid.sqrt_g_b1_face, grid.c_p_face)
+    p_plus = balance.face_state(np.maximum(q1_plus, 0.0), zero, *face, eps, omega, one, q1_tol)[4]
+    p_minus = balance.face_state(np.maximum(q1_minus, 0.0), zero, *(behind(c) for c in face), eps, omega, one,
+                                 q1_tol)[4]
+    S_rest = balance.cell_terms(q1, zero, zero, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
+                                grid.c_beta_p, eps, omega, one, grid.tan_delta)[1]
     return (p_plus - p_minus) / grid.dnu, S_rest

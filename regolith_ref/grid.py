@@ -23,21 +23,28 @@ class Grid:
     nu_face: np.ndarray
     g: np.ndarray
     sqrt_g: np.ndarray
-    beta: np.ndarray
     b1: np.ndarray
     b2: np.ndarray
     g_face: np.ndarray
     sqrt_g_face: np.ndarray
-    b1_face: np.ndarray
-    alpha: np.ndarray  # curvature coefficient in ψ and the speeds (0 with curvature off)
     epsilon: np.ndarray
     omega: np.ndarray  # Coriolis rate in ψ, the fluxes and the speeds (0 with coriolis off)
     tan_delta: np.ndarray
     k_active: np.ndarray  # 0 with pressure off
     k_passive: np.ndarray
-    curvature: np.ndarray  # 1.0 or 0.0: the β sources
-    pressure: np.ndarray  # 1.0 or 0.0: the O(ε) pressure source (P̄₁₁ + P̄₂₂)
     shedding: np.ndarray  # bool (B, 1)
+    # The kernels' geometry (balance.face_coefficients, balance.cell_coefficients), once per scene;
+    # curvature off zeroes α (so α/g²) and the β coefficients, pressure off c_beta_p and k.
+    inv_g_face: np.ndarray
+    alpha_g2_face: np.ndarray
+    sqrt_g_b1_face: np.ndarray
+    c_p_face: np.ndarray
+    inv_sqrt_g: np.ndarray
+    alpha_g2: np.ndarray
+    sqrt_g_b1: np.ndarray
+    sqrt_g_b2: np.ndarray
+    c_beta: np.ndarray
+    c_beta_p: np.ndarray
     eq_W: np.ndarray | None = None  # the equipotential's parts h = C W + P, for variables = "equilibrium"
     eq_W_face: np.ndarray | None = None
     eq_P: np.ndarray | None = None
@@ -83,23 +90,25 @@ def build_grid(scenes):
             eq_W_face=rows(lambda b, s: balance.equipotential_homogeneous(nu_face, b.mu_e, s.omega, b.A1, b.A2)),
             eq_P=column(lambda b, s: balance.equipotential_particular(b.mu_e, s.omega, s.epsilon, b.A2_minus_A1,
                                                                       b.omega_th_sq)))
+    sqrt_g, sqrt_g_face = (rows(lambda b, s: geometry.sqrt_g(x, b.mu_e)) for x in (nu, nu_face))
+    b1, b1_face = (rows(lambda b, s: b.b1(x, s.omega)) for x in (nu, nu_face))
+    b2 = rows(lambda b, s: b.b2(nu, s.omega) if not _at_omega_th(b, s.omega) else np.zeros_like(nu))
+    beta = rows(lambda b, s: geometry.beta(nu) * np.ones_like(nu))
+    alpha = column(lambda b, s: b.alpha if s.curvature else 0.0)  # in ψ and the speeds
+    epsilon = column(lambda b, s: s.epsilon)
+    curvature = column(lambda b, s: 1.0 if s.curvature else 0.0)
+    pressure = column(lambda b, s: 1.0 if s.pressure else 0.0)
+    face = balance.face_coefficients(sqrt_g_face, b1_face, alpha, epsilon)
+    cell = balance.cell_coefficients(sqrt_g, b1, b2, beta, alpha, epsilon, curvature, pressure)
     return Grid(
         **equilibrium,
         cells=cells, dnu=dnu, nu=nu, nu_face=nu_face,
-        g=rows(lambda b, s: geometry.metric_g(nu, b.mu_e)),
-        sqrt_g=rows(lambda b, s: geometry.sqrt_g(nu, b.mu_e)),
-        beta=rows(lambda b, s: geometry.beta(nu) * np.ones_like(nu)),
-        b1=rows(lambda b, s: b.b1(nu, s.omega)),
-        b2=rows(lambda b, s: b.b2(nu, s.omega) if not _at_omega_th(b, s.omega) else np.zeros_like(nu)),
-        g_face=rows(lambda b, s: geometry.metric_g(nu_face, b.mu_e)),
-        sqrt_g_face=rows(lambda b, s: geometry.sqrt_g(nu_face, b.mu_e)),
-        b1_face=rows(lambda b, s: b.b1(nu_face, s.omega)),
-        alpha=column(lambda b, s: b.alpha if s.curvature else 0.0),
-        epsilon=column(lambda b, s: s.epsilon),
+        g=rows(lambda b, s: geometry.metric_g(nu, b.mu_e)), sqrt_g=sqrt_g, b1=b1, b2=b2,
+        g_face=rows(lambda b, s: geometry.metric_g(nu_face, b.mu_e)), sqrt_g_face=sqrt_g_face, epsilon=epsilon,
         omega=column(lambda b, s: s.omega if s.coriolis else 0.0),
         tan_delta=column(lambda b, s: math.tan(math.radians(s.delta_deg))),
         k_active=k_active, k_passive=k_passive,
-        curvature=column(lambda b, s: 1.0 if s.curvature else 0.0),
-        pressure=column(lambda b, s: 1.0 if s.pressure else 0.0),
         shedding=np.array([[s.shedding] for s in scenes]),
+        **dict(zip(("inv_g_face", "alpha_g2_face", "sqrt_g_b1_face", "c_p_face"), face)),
+        **dict(zip(("inv_sqrt_g", "alpha_g2", "sqrt_g_b1", "sqrt_g_b2", "c_beta", "c_beta_p"), cell)),
     )

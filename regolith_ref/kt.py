@@ -49,6 +49,11 @@ def _minmod3(a, b, c):
     return np.maximum(np.minimum(np.minimum(a, b), c), 0.0) + np.minimum(np.maximum(np.maximum(a, b), c), 0.0)
 
 
+def _minmod2(a, b):
+    """minmod(a, b), which is minmod(a, (a + b)/2, b) bit for bit: the rounded mean lies between a and b."""
+    return np.maximum(np.minimum(a, b), 0.0) + np.minimum(np.maximum(a, b), 0.0)
+
+
 def ahead(x):
     """x_{j+1} on the periodic grid (np.roll's result at a fraction of its call cost)."""
     return np.concatenate((x[..., 1:], x[..., :1]), axis=-1)
@@ -63,12 +68,21 @@ def slopes(q, limiter, theta):
     """Δν × the slope of q in each cell: generalised minmod(θ) (KT 2000, (2.10)), the
     monotonised-central limiter (van Leer 1977; θ = 2 of the same family) or central (unlimited)."""
     back = q - behind(q)
-    fore = ahead(q) - q
+    fore = ahead(back)
     if limiter == "none":
         return 0.5 * (back + fore)
     if limiter == "mc":
         theta = 2.0
+    if theta == 1.0:
+        return _minmod2(back, fore)
     return _minmod3(theta * back, 0.5 * (back + fore), theta * fore)
+
+
+def faces(w, limiter, theta):
+    """The limited reconstructions of w at every face j + ½: (from the left cell, from the right cell),
+    stacked on a new axis after the first (each variable of a stacked w keeps its own pair)."""
+    half = 0.5 * slopes(w, limiter, theta)
+    return np.stack((w + half, ahead(w - half)), axis=1 if w.ndim == 3 else 0)
 
 
 def central_flux(f_l, f_r, w_l, w_r, a):
@@ -89,30 +103,31 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
     rest = m == 0.0
     any_rest = bool(rest.any())
 
-    u = balance.velocity_from_momentum(q1, m, grid.sqrt_g, q1_tol)
-    # Both sides of every face in one array (side, B, N): one kernel call per face quantity.
+    u, v = balance.cell_velocity(q1, m, grid.inv_sqrt_g, q1_tol)
+    # Both sides of every face in one array (side, B, N), and q₁ with the second variable in one
+    # (variable, side, B, N): one operation per step for all of them.
     if variables == "equilibrium":
         from regolith_ref import balanced  # the well-balanced option imports this module
 
         plus, minus, C, balanced_cells, excess = balanced.face_masses(q1, grid, limiter, theta, q1_tol)
-        q1_f = np.maximum(np.stack((plus, ahead(minus))), 0.0)
-    else:
-        d1 = slopes(q1, limiter, theta)
-        q1_f = np.maximum(np.stack((q1 + 0.5 * d1, ahead(q1 - 0.5 * d1))), 0.0)
-    if variables == "velocity":
+        q1_f, m_f = np.maximum(np.stack((plus, ahead(minus))), 0.0), faces(m, limiter, theta)
+    elif variables == "velocity":
         # Limited ū₂ keeps every face velocity between its neighbours' (TVD), also at a wet/dry
         # front where a limited m over a near-empty face q₁ is not bounded.
-        du = slopes(u, limiter, theta)
-        m_f = balance.momentum_from_velocity(q1_f, np.stack((u + 0.5 * du, ahead(u - 0.5 * du))), grid.sqrt_g_face)
+        q1_f, u_f = faces(np.stack((q1, u)), limiter, theta)
+        q1_f = np.maximum(q1_f, 0.0)
+        m_f = balance.momentum_from_velocity(q1_f, u_f, grid.sqrt_g_face)
     else:
-        dm = slopes(m, limiter, theta)
-        m_f = np.stack((m + 0.5 * dm, ahead(m - 0.5 * dm)))
+        q1_f, m_f = faces(np.stack((q1, m)), limiter, theta)
+        q1_f = np.maximum(q1_f, 0.0)
     if any_rest:
         rest_r = ahead(rest)
-        m_f = np.where(rest & rest_r, 0.0, m_f)
-    k_face = _earth_pressure(grid, ahead(u) - u)
-    u_f, m_f, f1, f2, p, a_f = balance.face_state(q1_f, m_f, grid.sqrt_g_face, grid.b1_face, grid.alpha, eps,
-                                                  omega, k_face, q1_tol)
+        if limiter == "none":  # a limited slope is 0 beside a resting neighbour: the faces are at rest already
+            m_f = np.where(rest & rest_r, 0.0, m_f)
+    du = ahead(u) - u
+    k_face = _earth_pressure(grid, du)
+    v_f, m_f, f1, f2, p, a_f = balance.face_state(q1_f, m_f, grid.inv_g_face, grid.alpha_g2_face, grid.sqrt_g_b1_face,
+                                                  grid.c_p_face, eps, omega, k_face, q1_tol)
     (q1_l, q1_r), (m_l, m_r) = q1_f, m_f
     (f1_l, f1_r), (f2_l, f2_r), (p_l, p_r) = f1, f2, p
     a = np.maximum(a_f[0], a_f[1])
@@ -120,7 +135,7 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
         phi = mixture.small_fraction(q1, q3)
         phi_minus, phi_plus = mixture.face_fractions(phi, slopes(phi, limiter, theta), behind(q1_f[1]), q1_f[0])
         (q3_l, q3_r), f3, species = mixture.face_fluxes(np.stack((phi_plus, ahead(phi_minus))), q1_f, f1,
-                                                         u_f / grid.sqrt_g_face, eta)
+                                                         v_f * grid.inv_g_face, eta)
         a = np.maximum(a, np.maximum(species[0], species[1]))
         H3 = central_flux(f3[0], f3[1], q3_l, q3_r, a)
     H1 = central_flux(f1_l, f1_r, q1_l, q1_r, a)
@@ -155,20 +170,20 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
         speed = np.maximum(speed, np.max(excess * np.maximum(a, behind(a)), axis=-1, keepdims=True))
 
     k_cell = _earth_pressure(grid, ahead(u) - behind(u))
-    u, psi, S, friction = balance.cell_terms(q1, m, grid.sqrt_g, grid.b1, grid.b2, grid.beta, grid.alpha, eps, omega,
-                                             k_cell, grid.tan_delta, grid.curvature, grid.pressure, q1_tol)
+    psi, S, friction = balance.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
+                                          grid.c_beta_p, eps, omega, k_cell, grid.tan_delta)
     if variables == "equilibrium":
         D, S_rest = balanced.source_at_rest(q1, C, grid, q1_tol)
         S = np.where(balanced_cells, (S - S_rest) + D, S)
-    L1 = -(H1 - behind(H1)) / grid.dnu
-    L2 = -(H2_out - behind(H2_in)) / grid.dnu + S
+    L1 = (behind(H1) - H1) / grid.dnu
+    L2 = (behind(H2_in) - H2_out) / grid.dnu + S
     if source is not None:
         L1 = L1 + source[0]
         L2 = L2 + source[1]
     R = balance.momentum_tendency(L1, L2, q1, eps, omega)
     L3 = None
     if q3 is not None:
-        L3 = -(H3 - behind(H3)) / grid.dnu
+        L3 = (behind(H3) - H3) / grid.dnu
         if source is not None and len(source) > 2:
             L3 = L3 + source[2]
     return Tendencies(L1=L1, R=R, friction=friction, speed=speed, u=u, psi=psi, L3=L3)

@@ -34,12 +34,9 @@ class Ledger:
         return float(np.sum(mass))
 
 
-def shed(q1, m, psi, u, enabled, ledgers, t, nu, dnu, q3=None):
-    """Remove the cells that lost contact (with their small grains q₃ of a mixture); record them
-    in each scene's ledger. In place."""
-    lost = enabled & (psi >= 0.0) & (q1 > 0.0)
-    if not lost.any():
-        return
+def shed(q1, m, lost, u, ledgers, t, nu, dnu, q3=None):
+    """Remove the cells ``lost`` that lost contact (ψ ≥ 0 with h > 0), with their small grains q₃
+    of a mixture; record them in each scene's ledger. In place."""
     for b, j in zip(*np.nonzero(lost)):
         ledger = ledgers[b]
         ledger.t.append(float(t[b]))

@@ -115,18 +115,15 @@ class _Run:
                              np.concatenate([getattr(p, f.name) for p in parts]) for f in fields(Tendencies)})
 
     def run(self):
-        u, psi = self._cell_pressure()
-        shed(self.q1, self.m, psi, u, self.grid.shedding, self.ledgers, self.t, self.grid.nu, self.grid.dnu, self.q3)
-        self._record()
+        tend = self._shed()
+        self._record(tend)
         while self.active.any():
-            tend = self._tendencies(self.q1, self.m, self.t, self.q3)
-            at_rest = self._at_rest(tend)
-            self._stop(self.active & at_rest)
+            self._stop(self.active & self._at_rest(tend))
             if not self.active.any():
                 break
-            tau = self._step_size(tend)
-            self._step(tend, tau)
-            self._record()
+            self._step(tend, self._step_size(tend))
+            tend = self._shed()
+            self._record(tend)
             if self.progress is not None:
                 ends = np.array([s.t_end for s in self.scenes])
                 self.progress(float(np.min(np.where(self.active, self.t / ends, 1.0))))
@@ -134,11 +131,15 @@ class _Run:
 
     def _at_rest(self, tend):
         """Every cell at rest and held by friction: a fixed point of the scheme."""
+        still = np.all(self.m == 0.0, axis=-1)
+        if not still.any():  # the usual answer while anything moves, at one operation
+            return still
         held = (np.abs(tend.R) <= tend.friction) | (self.q1 < self.q1_tol)  # dry cells cannot move
-        return np.all((self.m == 0.0) & (tend.L1 == 0.0) & held, axis=-1)
+        return still & np.all((tend.L1 == 0.0) & held, axis=-1)
 
     def _step_size(self, tend):
         speed = tend.speed[:, 0]
+        self._refuse_lost(self.active & ~np.isfinite(speed), speed)
         with np.errstate(divide="ignore"):
             tau = np.where(speed > 0.0, self.cfl * self.grid.dnu / speed, np.inf)
         return np.minimum(tau, self._target() - self.t)
@@ -149,32 +150,41 @@ class _Run:
         while True:
             q1, m, q3, stage_speed = self._stages(tend, tau)
             limit = POSITIVITY_CFL * self.grid.dnu
-            broken = active & (tau * stage_speed > limit * (1 + 1e-12))
+            broken = active & ~(tau * stage_speed <= limit * (1 + 1e-12))  # a NaN speed breaks it too
             if not broken.any():
                 break
             self.rejected += broken
-            lost = broken & ~(np.isfinite(stage_speed) & (tau > 1e-12 * self.t.clip(1.0)))
-            if lost.any():  # a blow-up, not a stiff moment: say so rather than retry forever
-                b = int(np.nonzero(lost)[0][0])
-                raise FloatingPointError(f"scene {b}: the step size collapsed at t = {self.t[b]:.6g} (local speed "
-                                         f"{stage_speed[b]:.3g}); the state is leaving the model's range")
+            self._refuse_lost(broken & ~(np.isfinite(stage_speed) & (tau > 1e-12 * self.t.clip(1.0))), stage_speed)
             tau = np.where(broken, self.cfl * self.grid.dnu / stage_speed, tau)
-        live = active[:, None]
-        self.q1 = np.where(live, q1, self.q1)
-        self.m = np.where(live, m, self.m)
-        if q3 is not None:
-            self.q3 = np.where(live, q3, self.q3)
+        if active.all():
+            self.q1, self.m, self.q3 = q1, m, q3
+        else:
+            live = active[:, None]
+            self.q1 = np.where(live, q1, self.q1)
+            self.m = np.where(live, m, self.m)
+            if q3 is not None:
+                self.q3 = np.where(live, q3, self.q3)
         reached = active & (tau >= self._target() - self.t)
         self.t = np.where(active, np.where(reached, self._target(), self.t + tau), self.t)
         self.steps += active
-        u, psi = self._cell_pressure()
-        shed(self.q1, self.m, psi, u, self.grid.shedding & live, self.ledgers, self.t, self.grid.nu, self.grid.dnu,
-             self.q3)
 
-    def _cell_pressure(self):
-        grid = self.grid
-        u = balance.velocity_from_momentum(self.q1, self.m, grid.sqrt_g, self.q1_tol)
-        return u, balance.basal_pressure(u, grid.g, grid.alpha, grid.b1, grid.omega)
+    def _refuse_lost(self, lost, speed):
+        """A blow-up, not a stiff moment (a non-finite speed, or Δt at round-off): say so rather than
+        retry forever or let a NaN into the result."""
+        if lost.any():
+            b = int(np.nonzero(lost)[0][0])
+            raise FloatingPointError(f"scene {b}: the step size collapsed at t = {self.t[b]:.6g} (local speed "
+                                     f"{speed[b]:.3g}); the state is leaving the model's range")
+
+    def _shed(self):
+        """Shed the cells of the active scenes that lost contact (ψ ≥ 0, ``shedding``); return the
+        tendencies of the state after it (those whose ψ decided it, if nothing was shed)."""
+        tend = self._tendencies(self.q1, self.m, self.t, self.q3)
+        lost = self.grid.shedding & self.active[:, None] & (tend.psi >= 0.0) & (self.q1 > 0.0)
+        if not lost.any():
+            return tend
+        shed(self.q1, self.m, lost, tend.u, self.ledgers, self.t, self.grid.nu, self.grid.dnu, self.q3)
+        return self._tendencies(self.q1, self.m, self.t, self.q3)
 
     def _target(self):
         return np.array([self.times[b][min(self.next_out[b], len(self.times[b]) - 1)]
@@ -191,8 +201,9 @@ class _Run:
                 stage_speed = np.maximum(stage_speed, tend.speed[:, 0])
             q1_euler = q1 + tau_col * tend.L1
             m_euler, stopped = clamp(m + tau_col * tend.R, tau_col * tend.friction)
-            q1 = a * q1_0 + (1.0 - a) * q1_euler
-            m = self._desingularise(q1, np.where(stopped, 0.0, a * m_0 + (1.0 - a) * m_euler))
+            q1 = q1_euler if a == 0.0 else a * q1_0 + (1.0 - a) * q1_euler
+            # A first stage (a = 0) is its Euler step, in which friction's stopped cells are 0 already.
+            m = self._desingularise(q1, m_euler if a == 0.0 else np.where(stopped, 0.0, a * m_0 + (1.0 - a) * m_euler))
             if q3 is not None:
                 q3 = a * q3_0 + (1.0 - a) * (q3 + tau_col * tend.L3)
         return q1, m, q3, stage_speed
@@ -202,8 +213,9 @@ class _Run:
         cell a velocity, and a film thinner than the tolerance does not creep."""
         return np.where(q1 < self.q1_tol, 0.0, m)
 
-    def _record(self):
-        """Store the snapshots whose time has been reached; finish scenes that reached t_end."""
+    def _record(self, tend):
+        """Store the snapshots whose time has been reached; finish scenes that reached t_end
+        (``tend``: the tendencies at the current state)."""
         for b in np.nonzero(self.active)[0]:
             times = self.times[b]
             while self.next_out[b] < len(times) and self.t[b] >= times[self.next_out[b]]:
@@ -214,7 +226,6 @@ class _Run:
                 self.t_final[b] = self.t[b]
         ended = ~self.active & ~self.stopped & (self.t_final == self.t)
         if ended.any():  # reached t_end: say whether it is at rest there too
-            tend = self._tendencies(self.q1, self.m, self.t, self.q3)
             self.stopped |= ended & self._at_rest(tend)
 
     def _stop(self, mask):

@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_state", "cell_terms", "vertical_extent"]
+__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "vertical_extent"]
 
 
 def velocity_from_state(q1, q2, g, epsilon, omega):
@@ -212,7 +212,9 @@ def momentum_tendency(L1, L2, q1, epsilon, omega):
 
     Operations: 5.
     """
-    return -2*L1*epsilon*omega*q1 + L2
+    c = 2*epsilon*omega
+    R = L2 - L1*c*q1
+    return R
 
 
 def q2_from_momentum(m, q1, epsilon, omega):
@@ -264,47 +266,96 @@ def depth_from_mass(q1, g):
     return q1/g
 
 
-def face_state(q1, m, sqrt_g, b1, alpha, epsilon, omega, k, q1_tol):
-    """At a face state (q₁, m): ū₂, m re-formed from ū₂, the mass flux, the momentum flux, its pressure part and the local speed bound, (4.2)–(4.3).
+def face_coefficients(sqrt_g, b1, alpha, epsilon):
+    """The face geometry of ``face_state``, once per scene: (1/g, α/g², √g b₁, −ε/(2g)).
 
-    Operations: 68.
+    Operations: 8.
     """
-    _x0 = sqrt_g**(-1.0)
-    _x1 = numpy.sqrt(2)
-    _x2 = ((q1)*(q1)*(q1)*(q1))
-    _x3 = _x2 + numpy.maximum(_x2, ((q1_tol)*(q1_tol)*(q1_tol)*(q1_tol)))
-    _x4 = 1/numpy.sqrt(_x3)
-    _x5 = _x1*_x4*m
-    _x6 = _x5*q1
-    _x7 = _x0*_x6
-    _x8 = q1**2
-    _x9 = _x5*_x8
-    _x10 = (1/((sqrt_g)*(sqrt_g)))
-    _x11 = _x8*epsilon
-    _x12 = alpha/((sqrt_g)*(sqrt_g)*(sqrt_g)*(sqrt_g))
-    _x13 = _x10*k*(2*_x12*_x8*m**2/_x3 + sqrt_g*(2*_x7*omega + b1))
-    _x14 = (1/2)*_x11*_x13
-    _x15 = _x12*_x6*k + omega*(k + 1)
-    _x16 = epsilon*q1
-    _x17 = _x10*_x16
-    return (_x7, _x9, _x10*_x9, _x1*_x10*_x4*m*q1*(_x11*omega + _x9) - _x14, -_x14, (1/2)*_x0*numpy.sqrt(abs(_x16*(4*_x13 - _x15**2*_x17))) + abs(_x10*_x6 - 1/2*_x15*_x17))
+    _x0 = (1/((sqrt_g)*(sqrt_g)))
+    return (_x0, alpha/((sqrt_g)*(sqrt_g)*(sqrt_g)*(sqrt_g)), b1*sqrt_g, -1/2*_x0*epsilon)
 
 
-def cell_terms(q1, m, sqrt_g, b1, b2, beta_, alpha, epsilon, omega, k, tan_delta, c_curv, c_pres, q1_tol):
-    """In a cell (q₁, m): ū₂, ψ (2.33b), the sources of (4.3) but friction (gravity, curvature × c_curv, pressure × c_curv c_pres) and the friction bound q₁|min(ψ, 0)| tan δ.
+def cell_coefficients(sqrt_g, b1, b2, beta_, alpha, epsilon, c_curv, c_pres):
+    """The cell geometry of ``cell_velocity`` and ``cell_terms``, once per scene: (1/√g, α/g², √g b₁, √g b₂, c_curv β/g², −ε c_curv c_pres β/(2g²)).
 
-    Operations: 48.
+    Operations: 12.
     """
-    _x0 = ((q1)*(q1)*(q1)*(q1))
-    _x1 = _x0 + numpy.maximum(_x0, ((q1_tol)*(q1_tol)*(q1_tol)*(q1_tol)))
-    _x2 = numpy.sqrt(2)*m*q1/numpy.sqrt(_x1)
-    _x3 = _x2/sqrt_g
-    _x4 = (1/((sqrt_g)*(sqrt_g)*(sqrt_g)*(sqrt_g)))
-    _x5 = q1**2
-    _x6 = 2*_x5
-    _x7 = sqrt_g*(2*_x3*omega + b1) + _x4*_x6*alpha*m**2/_x1
-    _x8 = _x4*beta_*c_curv
-    return (_x3, _x7, _x2*_x8*(_x6*epsilon*omega + m) - 1/2*_x5*_x7*_x8*c_pres*epsilon*(k + 1) + b2*q1*sqrt_g, -q1*tan_delta*numpy.minimum(0, _x7))
+    _x0 = (1/((sqrt_g)*(sqrt_g)*(sqrt_g)*(sqrt_g)))
+    _x1 = _x0*beta_*c_curv
+    return (sqrt_g**(-1.0), _x0*alpha, b1*sqrt_g, b2*sqrt_g, _x1, -1/2*_x1*c_pres*epsilon)
+
+
+def cell_velocity(q1, m, inv_sqrt_g, q1_tol):
+    """In a cell (q₁, m): ū₂ = m/(√g q₁) desingularised, and v = √g ū₂.
+
+    Operations: 12.
+    """
+    tol2 = q1_tol**2
+    tol4 = tol2**2
+    q1sq = q1**2
+    q1p4 = q1sq**2
+    D = q1p4 + numpy.maximum(q1p4, tol4)
+    r2 = 2/D
+    r = numpy.sqrt(r2)
+    mq = m*q1
+    v = mq*r
+    u = inv_sqrt_g*v
+    return (u, v)
+
+
+def face_state(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol):
+    """At a face state (q₁, m), with the ``face_coefficients``: v = √g ū₂, m re-formed as q₁v, the mass flux, the momentum flux, its pressure part and the local speed bound, (4.2)–(4.3).
+
+    Operations: 46.
+    """
+    tol2 = q1_tol**2
+    tol4 = tol2**2
+    q1sq = q1**2
+    q1p4 = q1sq**2
+    D = q1p4 + numpy.maximum(q1p4, tol4)
+    r2 = 2/D
+    r = numpy.sqrt(r2)
+    mq = m*q1
+    v = mq*r
+    m_f = q1*v
+    f1 = inv_g*m_f
+    two_omega = 2*omega
+    Av = alpha_g2*v
+    psi = sqrt_g_b1 + v*(Av + two_omega)
+    kpsi = k*psi
+    p = c_p*kpsi*q1sq
+    eo = epsilon*omega
+    eoq = eo*q1sq
+    f2 = inv_g*v*(eoq + m_f) + p
+    k1 = k + 1
+    kw = k1*omega
+    kA = alpha_g2*k
+    X = kA*v + kw
+    e = epsilon*q1
+    Y = X*e
+    T = abs((1/2)*Y - v)
+    Z = e*(kpsi - (1/4)*X*Y)
+    a = inv_g*(T + numpy.sqrt(abs(Z)))
+    return (v, m_f, f1, f2, p, a)
+
+
+def cell_terms(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta):
+    """In a cell (q₁, m, v = √g ū₂), with the ``cell_coefficients``: ψ (2.33b), the sources of (4.3) but friction (gravity, curvature × c_curv, pressure × c_curv c_pres) and the friction bound q₁|min(ψ, 0)| tan δ.
+
+    Operations: 23.
+    """
+    q1sq = q1**2
+    two_omega = 2*omega
+    Av = alpha_g2*v
+    psi = sqrt_g_b1 + v*(Av + two_omega)
+    two_eo = 2*epsilon*omega
+    curv = c_beta*v*(m + q1sq*two_eo)
+    kb = c_beta_p*(k + 1)
+    pres = kb*psi*q1sq
+    S = curv + pres + q1*sqrt_g_b2
+    ntan = -tan_delta
+    friction = ntan*q1*numpy.minimum(0, psi)
+    return (psi, S, friction)
 
 
 def vertical_extent(q1, sqrt_g):

@@ -139,11 +139,11 @@ def test_figure_10_near_frictionless_layer_approaches_the_equipotential(omega):
 
 
 def test_physics_switches_enter_as_zero_coefficients():
-    """Each switch removes its own coefficient only: Coriolis ω, curvature α and β, pressure k."""
+    """Each switch removes its own coefficients only: Coriolis ω, curvature α and β, pressure k."""
     base = Scene(omega=0.6, delta_deg=5.0, cells=16)
     on = build_grid([base])
-    for name, fields in (("coriolis", ("omega",)), ("curvature", ("alpha", "curvature")),
-                         ("pressure", ("k_active", "k_passive", "pressure"))):
+    for name, fields in (("coriolis", ("omega",)), ("curvature", ("alpha_g2", "alpha_g2_face", "c_beta")),
+                         ("pressure", ("k_active", "k_passive", "c_beta_p"))):
         off = build_grid([base.replace(**{name: False})])
         for field in fields:
             assert np.all(getattr(off, field) == 0.0) and np.any(getattr(on, field) != 0.0), (name, field)
@@ -162,7 +162,10 @@ def test_pressure_switch_removes_exactly_the_pressure_terms():
     off = tendencies(run_off.q1, run_off.m, run_off.grid, run_off.numerics, run_off.q1_tol)
     assert np.array_equal(on.L1, off.L1)  # at rest no mass moves either way
     grid = run_on.grid
-    assert np.all(off.R == balance.source_gravity(run_on.q1, grid.sqrt_g, grid.b2))
+    # The cell kernel carries √g b₂ as one coefficient (balance.cell_coefficients), so the gravity
+    # source is q₁·(√g b₂) to the bit; that coefficient is √g b₂ to rounding.
+    assert np.allclose(grid.sqrt_g_b2, grid.sqrt_g * grid.b2, rtol=4 * np.finfo(float).eps, atol=0.0)
+    assert np.all(off.R == balance.source_gravity(run_on.q1, 1.0, grid.sqrt_g_b2))
     assert np.any(on.R != off.R)
 
 
