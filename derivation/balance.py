@@ -331,12 +331,13 @@ _kpsi = face_program.let("kpsi", k * _psi)
 _p = face_program.let("p", C_P * _kpsi * _q1sq)
 _eoq = face_program.let("eoq", face_program.let("eo", eps * omega) * _q1sq)
 _f2 = face_program.let("f2", INV_G * (_v * (_m_f + _eoq)) + _p)
-_kw = face_program.let("kw", omega * face_program.let("k1", k + 1))
-_X = face_program.let("X", face_program.let("kA", k * ALPHA_G2) * _v + _kw)  # c of the speeds × g^{3/2}/√g
+# X = c/2 (c of the speeds): g × the half-trace is v − εq₁X, g² × the discriminant εq₁(εq₁X² − kψ).
+_kw = face_program.let("kw", omega * face_program.let("k1", k + 1) / 2)
+_X = face_program.let("X", face_program.let("kA", k * ALPHA_G2 / 2) * _v + _kw)
 _e = face_program.let("e", eps * Q1)
 _Y = face_program.let("Y", _e * _X)
-_T = face_program.let("T", sp.Abs(_v - _Y / 2))
-_Z = face_program.let("Z", _e * (_kpsi - _Y * _X / 4))
+_T = face_program.let("T", sp.Abs(_Y - _v))
+_Z = face_program.let("Z", _e * (_kpsi - _Y * _X))
 _a = face_program.let("a", INV_G * (_T + sp.sqrt(sp.Abs(_Z))))
 face_program.returns(_v, _m_f, _f1, _f2, _p, _a)
 

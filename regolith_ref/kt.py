@@ -119,13 +119,14 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
         m_f = balance.momentum_from_velocity(q1_f, u_f, grid.sqrt_g_face)
     else:
         q1_f, m_f = faces(np.stack((q1, m)), limiter, theta)
-        q1_f = np.maximum(q1_f, 0.0)
+        if limiter == "none":  # a limited face of q₁ ≥ 0 is ≥ 0: its slope is at most 2 × the drop to a neighbour
+            q1_f = np.maximum(q1_f, 0.0)
     if any_rest:
         rest_r = ahead(rest)
         if limiter == "none":  # a limited slope is 0 beside a resting neighbour: the faces are at rest already
             m_f = np.where(rest & rest_r, 0.0, m_f)
-    du = ahead(u) - u
-    k_face = _earth_pressure(grid, du)
+    u_ahead = ahead(u)
+    k_face = _earth_pressure(grid, u_ahead - u)
     v_f, m_f, f1, f2, p, a_f = balance.face_state(q1_f, m_f, grid.inv_g_face, grid.alpha_g2_face, grid.sqrt_g_b1_face,
                                                   grid.c_p_face, eps, omega, k_face, q1_tol)
     (q1_l, q1_r), (m_l, m_r) = q1_f, m_f
@@ -169,7 +170,7 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
     if variables == "equilibrium":
         speed = np.maximum(speed, np.max(excess * np.maximum(a, behind(a)), axis=-1, keepdims=True))
 
-    k_cell = _earth_pressure(grid, ahead(u) - behind(u))
+    k_cell = _earth_pressure(grid, u_ahead - behind(u))
     psi, S, friction = balance.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
                                           grid.c_beta_p, eps, omega, k_cell, grid.tan_delta)
     if variables == "equilibrium":

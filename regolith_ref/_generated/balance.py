@@ -328,13 +328,13 @@ def face_state(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol
     eoq = eo*q1sq
     f2 = inv_g*v*(eoq + m_f) + p
     k1 = k + 1
-    kw = k1*omega
-    kA = alpha_g2*k
+    kw = (1/2)*k1*omega
+    kA = (1/2)*alpha_g2*k
     X = kA*v + kw
     e = epsilon*q1
     Y = X*e
-    T = abs((1/2)*Y - v)
-    Z = e*(kpsi - (1/4)*X*Y)
+    T = abs(Y - v)
+    Z = e*(kpsi - X*Y)
     a = inv_g*(T + numpy.sqrt(abs(Z)))
     return (v, m_f, f1, f2, p, a)
 

@@ -25,3 +25,11 @@ def test_stacked_faces_are_each_variables_own(w, numerics):
         half = 0.5 * kt.slopes(x, limiter, theta)
         assert np.array_equal(both[i], np.stack((x + half, kt.ahead(x - half))))
         assert np.array_equal(kt.faces(x, limiter, theta), both[i])
+
+
+@given(arrays(np.float64, (2, 19), elements=st.floats(0.0, 1e6, allow_nan=False, allow_subnormal=False)),
+       st.sampled_from([("minmod", 1.0), ("minmod", 1.5), ("minmod", 2.0), ("mc", 2.0)]))
+def test_limited_faces_of_a_nonnegative_layer_are_nonnegative(q1, numerics):
+    """KT 2000, §3: a slope limited to ≤ 2 × each one-sided difference keeps q₁ ± ½Δ ≥ 0, in
+    floating point too (kt.tendencies clips q₁'s faces only for the unlimited reconstruction)."""
+    assert np.all(kt.faces(q1, *numerics) >= 0.0)
