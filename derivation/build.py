@@ -94,7 +94,18 @@ def render_program(name, program, args, doc):
     printer = ProgramPrinter({"fully_qualified_modules": True, "inline": True})
     ops = sum(sp.count_ops(e) for _, e in program.steps)
     lines = [f"def {name}({', '.join(str(a) for a in args)}):", f'    """{doc}', "", f"    Operations: {ops}.", '    """']
-    lines += [f"    {lhs} = {printer.doprint(rhs)}" for lhs, rhs in program.steps]
+    # Each temporary is dropped after its last use: the kernel's arrays then recycle a few buffers
+    # that stay in cache, instead of all living until it returns.
+    last_use = {}
+    for i, (_, rhs) in enumerate(program.steps):
+        for symbol in rhs.free_symbols:
+            last_use[symbol] = i
+    for i, (lhs, rhs) in enumerate(program.steps):
+        lines.append(f"    {lhs} = {printer.doprint(rhs)}")
+        dead = sorted(str(s) for s, j in last_use.items() if j == i and s in dict(program.steps)
+                      and s not in program.results)
+        if dead:
+            lines.append(f"    del {', '.join(dead)}")
     values = ", ".join(str(s) for s in program.results)
     lines.append(f"    return ({values})" if len(program.results) > 1 else f"    return {values}")
     return "\n".join(lines) + "\n"

@@ -155,10 +155,12 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
         # velocity stays bounded by the local speeds (upwind transport alone would hand it the
         # mover's pressure with almost no mass: ū → ∞ and Δt collapses).
         dry = q1 < q1_tol
-        front = (dry & ~rest_r) | (~rest & ahead(dry))
-        into_l = rest & ~rest_r & (f1_r < 0.0) & ~front  # the moving right cell flows into the resting left one
-        into_r = rest_r & ~rest & (f1_l > 0.0) & ~front
-        closed = (rest | rest_r) & ~into_l & ~into_r & ~front
+        moving, moving_r = ~rest, ~rest_r
+        front = (dry & moving_r) | (moving & ahead(dry))
+        upwind = (rest ^ rest_r) & ~front
+        into_l = upwind & rest & (f1_r < 0.0)  # the moving right cell flows into the resting left one
+        into_r = upwind & rest_r & (f1_l > 0.0)
+        closed = (rest | rest_r) & ~(into_l | into_r | front)
         H1 = np.where(closed, 0.0, np.where(into_l, f1_r, np.where(into_r, f1_l, H1)))
         if q3 is not None:
             H3 = np.where(closed, 0.0, np.where(into_l, f3[1], np.where(into_r, f3[0], H3)))
@@ -166,7 +168,7 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
         H2_out = np.where(closed, p_l, H2)  # the flux cell j sees at its right face
         H2_in = np.where(closed, p_r, H2)  # the flux cell j + 1 sees at its left face
     # Δt still respects the closed faces' speeds: a resting layer may yield within the step.
-    speed = np.max(a, axis=-1, keepdims=True)
+    speed = np.maximum.reduce(a, axis=-1, keepdims=True)
     if variables == "equilibrium":
         speed = np.maximum(speed, np.max(excess * np.maximum(a, behind(a)), axis=-1, keepdims=True))
 

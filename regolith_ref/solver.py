@@ -98,18 +98,19 @@ class _Run:
         self.blocks = [(slice(i, i + rows), grid_rows(self.grid, slice(i, i + rows))) for i in range(0, B, rows)] \
             if B > rows else [(slice(None), self.grid)]
 
-    def _tendencies(self, q1, m, t, q3=None):
+    def _operator(self, rows, grid, q1, m, q3, t):
+        """The KT tendencies of the scenes ``rows`` (with their ``grid``) at state (q₁, m, q₃) and times t."""
         source = None
         if self.source is not None:
-            parts = zip(*(self.source(self.grid.nu, float(tb)) for tb in t))
-            source = tuple(np.asarray(s, float).reshape(q1.shape) for s in parts)
+            parts = zip(*(self.source(grid.nu, float(tb)) for tb in t))
+            source = tuple(np.asarray(x, float).reshape(q1.shape) for x in parts)
+        return tendencies(q1, m, grid, self.numerics, self.q1_tol[rows], source, q3,
+                          None if self.eta is None else self.eta[rows])
+
+    def _tendencies(self, q1, m, t, q3=None):
         if len(self.blocks) == 1:
-            return tendencies(q1, m, self.grid, self.numerics, self.q1_tol, source, q3, self.eta)
-        # A large batch goes through in blocks of rows: the operator's ~100 temporaries per call
-        # then stay in cache. Rows never mix, so the result is the same bit for bit.
-        parts = [tendencies(q1[rows], m[rows], grid, self.numerics, self.q1_tol[rows],
-                            None if source is None else tuple(x[rows] for x in source),
-                            None if q3 is None else q3[rows], None if self.eta is None else self.eta[rows])
+            return self._operator(slice(None), self.grid, q1, m, q3, t)
+        parts = [self._operator(rows, grid, q1[rows], m[rows], None if q3 is None else q3[rows], t[rows])
                  for rows, grid in self.blocks]
         return Tendencies(**{f.name: None if getattr(parts[0], f.name) is None else
                              np.concatenate([getattr(p, f.name) for p in parts]) for f in fields(Tendencies)})
@@ -191,27 +192,43 @@ class _Run:
                          for b in range(len(self.scenes))])
 
     def _stages(self, tend, tau):
+        """Every stage of one step: (q₁, m, q₃, the largest local speed of the later stages).
+        A large batch goes through in blocks of rows, each block all its stages at once: the
+        operator's temporaries then stay in cache. Rows never mix, so this is the same bit for bit."""
+        if len(self.blocks) == 1:
+            return self._block_stages(slice(None), self.grid, tend, tau)
+        q1, m = np.empty_like(self.q1), np.empty_like(self.m)
+        q3 = None if self.q3 is None else np.empty_like(self.q3)
+        stage_speed = np.empty_like(tau)
+        for rows, grid in self.blocks:
+            part = Tendencies(**{f.name: None if getattr(tend, f.name) is None else getattr(tend, f.name)[rows]
+                                 for f in fields(Tendencies)})
+            q1[rows], m[rows], q3_rows, stage_speed[rows] = self._block_stages(rows, grid, part, tau[rows])
+            if q3 is not None:
+                q3[rows] = q3_rows
+        return q1, m, q3, stage_speed
+
+    def _block_stages(self, rows, grid, tend, tau):
         tau_col = tau[:, None]
-        q1_0, m_0, q3_0 = self.q1, self.m, self.q3
+        q1_0, m_0, q3_0 = self.q1[rows], self.m[rows], None if self.q3 is None else self.q3[rows]
         q1, m, q3 = q1_0, m_0, q3_0
-        stage_speed = np.zeros(len(self.scenes))
+        dry = self.q1_tol[rows]
+        stage_speed = np.zeros(len(tau))
         for i, a in enumerate(self.weights):
             if i > 0:
-                tend = self._tendencies(q1, m, self.t + tau * _stage_time(self.weights, i), q3)
+                tend = self._operator(rows, grid, q1, m, q3, self.t[rows] + tau * _stage_time(self.weights, i))
                 stage_speed = np.maximum(stage_speed, tend.speed[:, 0])
             q1_euler = q1 + tau_col * tend.L1
             m_euler, stopped = clamp(m + tau_col * tend.R, tau_col * tend.friction)
             q1 = q1_euler if a == 0.0 else a * q1_0 + (1.0 - a) * q1_euler
             # A first stage (a = 0) is its Euler step, in which friction's stopped cells are 0 already.
-            m = self._desingularise(q1, m_euler if a == 0.0 else np.where(stopped, 0.0, a * m_0 + (1.0 - a) * m_euler))
+            m = m_euler if a == 0.0 else np.where(stopped, 0.0, a * m_0 + (1.0 - a) * m_euler)
+            # Dry cells (q₁ < q₁,tol) carry no momentum: numerical fluxes cannot hand a near-empty
+            # cell a velocity, and a film thinner than the tolerance does not creep.
+            m = np.where(q1 < dry, 0.0, m)
             if q3 is not None:
                 q3 = a * q3_0 + (1.0 - a) * (q3 + tau_col * tend.L3)
         return q1, m, q3, stage_speed
-
-    def _desingularise(self, q1, m):
-        """Dry cells (q₁ < q₁,tol) carry no momentum: numerical fluxes cannot hand a near-empty
-        cell a velocity, and a film thinner than the tolerance does not creep."""
-        return np.where(q1 < self.q1_tol, 0.0, m)
 
     def _record(self, tend):
         """Store the snapshots whose time has been reached; finish scenes that reached t_end

@@ -214,6 +214,7 @@ def momentum_tendency(L1, L2, q1, epsilon, omega):
     """
     c = 2*epsilon*omega
     R = L2 - L1*c*q1
+    del c
     return R
 
 
@@ -292,13 +293,19 @@ def cell_velocity(q1, m, inv_sqrt_g, q1_tol):
     """
     tol2 = q1_tol**2
     tol4 = tol2**2
+    del tol2
     q1sq = q1**2
     q1p4 = q1sq**2
+    del q1sq
     D = q1p4 + numpy.maximum(q1p4, tol4)
+    del q1p4, tol4
     r2 = 2/D
+    del D
     r = numpy.sqrt(r2)
+    del r2
     mq = m*q1
     v = mq*r
+    del mq, r
     u = inv_sqrt_g*v
     return (u, v)
 
@@ -310,32 +317,45 @@ def face_state(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol
     """
     tol2 = q1_tol**2
     tol4 = tol2**2
+    del tol2
     q1sq = q1**2
     q1p4 = q1sq**2
     D = q1p4 + numpy.maximum(q1p4, tol4)
+    del q1p4, tol4
     r2 = 2/D
+    del D
     r = numpy.sqrt(r2)
+    del r2
     mq = m*q1
     v = mq*r
+    del mq, r
     m_f = q1*v
     f1 = inv_g*m_f
     two_omega = 2*omega
     Av = alpha_g2*v
     psi = sqrt_g_b1 + v*(Av + two_omega)
+    del Av, two_omega
     kpsi = k*psi
+    del psi
     p = c_p*kpsi*q1sq
     eo = epsilon*omega
     eoq = eo*q1sq
+    del eo, q1sq
     f2 = inv_g*v*(eoq + m_f) + p
+    del eoq
     k1 = k + 1
     kw = (1/2)*k1*omega
+    del k1
     kA = (1/2)*alpha_g2*k
     X = kA*v + kw
+    del kA, kw
     e = epsilon*q1
     Y = X*e
     T = abs(Y - v)
     Z = e*(kpsi - X*Y)
+    del X, Y, e, kpsi
     a = inv_g*(T + numpy.sqrt(abs(Z)))
+    del T, Z
     return (v, m_f, f1, f2, p, a)
 
 
@@ -348,13 +368,18 @@ def cell_terms(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsil
     two_omega = 2*omega
     Av = alpha_g2*v
     psi = sqrt_g_b1 + v*(Av + two_omega)
+    del Av, two_omega
     two_eo = 2*epsilon*omega
     curv = c_beta*v*(m + q1sq*two_eo)
+    del two_eo
     kb = c_beta_p*(k + 1)
     pres = kb*psi*q1sq
+    del kb, q1sq
     S = curv + pres + q1*sqrt_g_b2
+    del curv, pres
     ntan = -tan_delta
     friction = ntan*q1*numpy.minimum(0, psi)
+    del ntan
     return (psi, S, friction)
 
 
