@@ -95,87 +95,107 @@ def _earth_pressure(grid, du):
     return np.where(du >= 0.0, grid.k_active, grid.k_passive)
 
 
-def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
-    """The semi-discrete right-hand sides at (q₁, m), and of q₃ (5.6) for a mixture with
-    profile parameter ``eta``; ``source`` = (s₁, s₂[, s₃]) added to (4.2)–(4.3)[, (5.6)]."""
+def _reconstruct(q1, m, u, grid, numerics, q1_tol):
+    """(q₁, m) at both sides of every face, (side, B, N) each, and the well-balanced option's
+    (C, balanced cells, speed factor) or None. q₁ with the second variable in one (variable, side,
+    B, N) array: one operation per step for both."""
     limiter, theta, variables = numerics
-    eps, omega = grid.epsilon, grid.omega
-    rest = m == 0.0
-    any_rest = bool(rest.any())
-
-    u, v = balance.cell_velocity(q1, m, grid.inv_sqrt_g, q1_tol)
-    # Both sides of every face in one array (side, B, N), and q₁ with the second variable in one
-    # (variable, side, B, N): one operation per step for all of them.
     if variables == "equilibrium":
         from regolith_ref import balanced  # the well-balanced option imports this module
 
         plus, minus, C, balanced_cells, excess = balanced.face_masses(q1, grid, limiter, theta, q1_tol)
-        q1_f, m_f = np.maximum(np.stack((plus, ahead(minus))), 0.0), faces(m, limiter, theta)
-    elif variables == "velocity":
+        return np.maximum(np.stack((plus, ahead(minus))), 0.0), faces(m, limiter, theta), (C, balanced_cells, excess)
+    if variables == "velocity":
         # Limited ū₂ keeps every face velocity between its neighbours' (TVD), also at a wet/dry
         # front where a limited m over a near-empty face q₁ is not bounded.
         q1_f, u_f = faces(np.stack((q1, u)), limiter, theta)
         q1_f = np.maximum(q1_f, 0.0)
-        m_f = balance.momentum_from_velocity(q1_f, u_f, grid.sqrt_g_face)
-    else:
-        q1_f, m_f = faces(np.stack((q1, m)), limiter, theta)
-        if limiter == "none":  # a limited face of q₁ ≥ 0 is ≥ 0: its slope is at most 2 × the drop to a neighbour
-            q1_f = np.maximum(q1_f, 0.0)
+        return q1_f, balance.momentum_from_velocity(q1_f, u_f, grid.sqrt_g_face), None
+    q1_f, m_f = faces(np.stack((q1, m)), limiter, theta)
+    if limiter == "none":  # a limited face of q₁ ≥ 0 is ≥ 0: its slope is at most 2 × the drop to a neighbour
+        q1_f = np.maximum(q1_f, 0.0)
+    return q1_f, m_f, None
+
+
+def _resting_faces(fluxes, sides, p, rest, rest_r, dry):
+    """The face fluxes (H₁, H₂ out of j, H₂ into j + 1[, H₃]) with the rules of faces beside a
+    resting cell, from the central fluxes and each side's own (mass, momentum[, small-grain]) flux.
+
+    A resting cell gives no mass through a face, neither by transport nor by the scheme's
+    diffusion: between two resting cells the face is closed; between a resting and a moving cell
+    it carries the moving side's own flux if that flows into the resting cell (upwind), else
+    nothing. A deposit thus loses mass only once it yields (m ≠ 0). Across a closed face each cell
+    feels its own side's pressure, so a dry cell beside a deposit is not pushed. A dry cell
+    (q₁ < q₁,tol) beside a moving one is a wet/dry front, not a deposit: the face keeps the full
+    central flux, so the front cell gets mass with its momentum and its velocity stays bounded by
+    the local speeds (upwind transport alone would hand it the mover's pressure with almost no
+    mass: ū → ∞ and Δt collapses)."""
+    (f1_l, f1_r), (f2_l, f2_r) = sides[0], sides[1]
+    front = (dry & ~rest_r) | (~rest & ahead(dry))
+    upwind = (rest ^ rest_r) & ~front
+    into_l = upwind & rest & (f1_r < 0.0)  # the moving right cell flows into the resting left one
+    into_r = upwind & rest_r & (f1_l > 0.0)
+    closed = (rest | rest_r) & ~(into_l | into_r | front)
+    H1 = np.where(closed, 0.0, np.where(into_l, f1_r, np.where(into_r, f1_l, fluxes[0])))
+    H2 = np.where(into_l, f2_r, np.where(into_r, f2_l, fluxes[1]))
+    H3 = None
+    if len(fluxes) > 2:
+        H3 = np.where(closed, 0.0, np.where(into_l, sides[2][1], np.where(into_r, sides[2][0], fluxes[2])))
+    return H1, np.where(closed, p[0], H2), np.where(closed, p[1], H2), H3
+
+
+def _face_fluxes(q1, m, u, u_ahead, rest, grid, numerics, q1_tol, q3, eta):
+    """KT face fluxes (H₁, H₂ out of j, H₂ into j + 1, H₃ or None), the faces' local speeds a and
+    the well-balanced option's state (``_reconstruct``). Its own function so that the face arrays
+    are freed before the cell terms are formed."""
+    limiter, theta, _ = numerics
+    q1_f, m_f, equilibrium = _reconstruct(q1, m, u, grid, numerics, q1_tol)
+    any_rest = bool(rest.any())
     if any_rest:
         rest_r = ahead(rest)
         if limiter == "none":  # a limited slope is 0 beside a resting neighbour: the faces are at rest already
             m_f = np.where(rest & rest_r, 0.0, m_f)
-    u_ahead = ahead(u)
     k_face = _earth_pressure(grid, u_ahead - u)
     v_f, m_f, f1, f2, p, a_f = balance.face_state(q1_f, m_f, grid.inv_g_face, grid.alpha_g2_face, grid.sqrt_g_b1_face,
-                                                  grid.c_p_face, eps, omega, k_face, q1_tol)
-    (q1_l, q1_r), (m_l, m_r) = q1_f, m_f
-    (f1_l, f1_r), (f2_l, f2_r), (p_l, p_r) = f1, f2, p
+                                                  grid.c_p_face, grid.epsilon, grid.omega, k_face, q1_tol)
     a = np.maximum(a_f[0], a_f[1])
+    sides = [f1, f2]
     if q3 is not None:
         phi = mixture.small_fraction(q1, q3)
         phi_minus, phi_plus = mixture.face_fractions(phi, slopes(phi, limiter, theta), behind(q1_f[1]), q1_f[0])
-        (q3_l, q3_r), f3, species = mixture.face_fluxes(np.stack((phi_plus, ahead(phi_minus))), q1_f, f1,
-                                                         v_f * grid.inv_g_face, eta)
+        q3_f, f3, species = mixture.face_fluxes(np.stack((phi_plus, ahead(phi_minus))), q1_f, f1,
+                                                v_f * grid.inv_g_face, eta)
         a = np.maximum(a, np.maximum(species[0], species[1]))
-        H3 = central_flux(f3[0], f3[1], q3_l, q3_r, a)
-    H1 = central_flux(f1_l, f1_r, q1_l, q1_r, a)
+        sides.append(f3)
     # The momentum diffusion acts on m, not q₂ = m + εωq₁²: the εωq₁² background of a layer at
     # rest is not a jump to be smoothed, and diffusing it would push a resting layer.
-    H2 = central_flux(f2_l, f2_r, m_l, m_r, a)
-    H2_out = H2_in = H2
+    diffused = [q1_f, m_f] + ([q3_f] if q3 is not None else [])
+    fluxes = [central_flux(f[0], f[1], w[0], w[1], a) for f, w in zip(sides, diffused)]
     if any_rest:
-        # A resting cell gives no mass through a face, neither by transport nor by the scheme's
-        # diffusion: between two resting cells the face is closed; between a resting and a moving
-        # cell it carries the moving side's own flux if that flows into the resting cell (upwind),
-        # else nothing. A deposit thus loses mass only once it yields (m ≠ 0). Across a closed
-        # face each cell feels its own side's pressure, so a dry cell beside a deposit is not pushed.
-        # A dry cell (q₁ < q₁,tol) beside a moving one is a wet/dry front, not a deposit: the face
-        # keeps the full central flux, so the front cell gets mass with its momentum and its
-        # velocity stays bounded by the local speeds (upwind transport alone would hand it the
-        # mover's pressure with almost no mass: ū → ∞ and Δt collapses).
-        dry = q1 < q1_tol
-        moving, moving_r = ~rest, ~rest_r
-        front = (dry & moving_r) | (moving & ahead(dry))
-        upwind = (rest ^ rest_r) & ~front
-        into_l = upwind & rest & (f1_r < 0.0)  # the moving right cell flows into the resting left one
-        into_r = upwind & rest_r & (f1_l > 0.0)
-        closed = (rest | rest_r) & ~(into_l | into_r | front)
-        H1 = np.where(closed, 0.0, np.where(into_l, f1_r, np.where(into_r, f1_l, H1)))
-        if q3 is not None:
-            H3 = np.where(closed, 0.0, np.where(into_l, f3[1], np.where(into_r, f3[0], H3)))
-        H2 = np.where(into_l, f2_r, np.where(into_r, f2_l, H2))
-        H2_out = np.where(closed, p_l, H2)  # the flux cell j sees at its right face
-        H2_in = np.where(closed, p_r, H2)  # the flux cell j + 1 sees at its left face
+        H1, H2_out, H2_in, H3 = _resting_faces(fluxes, sides, p, rest, rest_r, q1 < q1_tol)
+    else:
+        H1, H2_out, H2_in, H3 = fluxes[0], fluxes[1], fluxes[1], fluxes[2] if q3 is not None else None
+    return (H1, H2_out, H2_in, H3), a, equilibrium
+
+
+def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
+    """The semi-discrete right-hand sides at (q₁, m), and of q₃ (5.6) for a mixture with
+    profile parameter ``eta``; ``source`` = (s₁, s₂[, s₃]) added to (4.2)–(4.3)[, (5.6)]."""
+    eps, omega = grid.epsilon, grid.omega
+    u, v = balance.cell_velocity(q1, m, grid.inv_sqrt_g, q1_tol)
+    u_ahead = ahead(u)
+    (H1, H2_out, H2_in, H3), a, equilibrium = _face_fluxes(q1, m, u, u_ahead, m == 0.0, grid, numerics, q1_tol,
+                                                          q3, eta)
     # Δt still respects the closed faces' speeds: a resting layer may yield within the step.
     speed = np.maximum.reduce(a, axis=-1, keepdims=True)
-    if variables == "equilibrium":
-        speed = np.maximum(speed, np.max(excess * np.maximum(a, behind(a)), axis=-1, keepdims=True))
-
     k_cell = _earth_pressure(grid, u_ahead - behind(u))
     psi, S, friction = balance.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
                                           grid.c_beta_p, eps, omega, k_cell, grid.tan_delta)
-    if variables == "equilibrium":
+    if equilibrium is not None:
+        from regolith_ref import balanced
+
+        C, balanced_cells, excess = equilibrium
+        speed = np.maximum(speed, np.max(excess * np.maximum(a, behind(a)), axis=-1, keepdims=True))
         D, S_rest = balanced.source_at_rest(q1, C, grid, q1_tol)
         S = np.where(balanced_cells, (S - S_rest) + D, S)
     L1 = (behind(H1) - H1) / grid.dnu
