@@ -25,7 +25,7 @@ A binary mixture (§5) adds the small-grain mass q₃ through the same faces and
 reconstruction and the species' speeds are in ``mixture``.
 """
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -33,8 +33,7 @@ from regolith_ref import mixture
 from regolith_ref._generated import balance
 
 
-@dataclass(frozen=True)
-class Tendencies:
+class Tendencies(NamedTuple):
     L1: np.ndarray  # dq₁/dt
     R: np.ndarray  # dm/dt without friction
     friction: np.ndarray  # the most friction can take from |dm/dt|

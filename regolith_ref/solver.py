@@ -17,7 +17,6 @@ A scene stops early when every cell rests (m = 0) and every cell's driving force
 friction bound: the state is then a fixed point of the scheme, so nothing changes afterwards.
 """
 
-from dataclasses import fields
 import math
 
 import numpy as np
@@ -112,8 +111,7 @@ class _Run:
             return self._operator(slice(None), self.grid, q1, m, q3, t)
         parts = [self._operator(rows, grid, q1[rows], m[rows], None if q3 is None else q3[rows], t[rows])
                  for rows, grid in self.blocks]
-        return Tendencies(**{f.name: None if getattr(parts[0], f.name) is None else
-                             np.concatenate([getattr(p, f.name) for p in parts]) for f in fields(Tendencies)})
+        return Tendencies(*(None if values[0] is None else np.concatenate(values) for values in zip(*parts)))
 
     def run(self):
         tend = self._shed()
@@ -181,7 +179,10 @@ class _Run:
         """Shed the cells of the active scenes that lost contact (ψ ≥ 0, ``shedding``); return the
         tendencies of the state after it (those whose ψ decided it, if nothing was shed)."""
         tend = self._tendencies(self.q1, self.m, self.t, self.q3)
-        lost = self.grid.shedding & self.active[:, None] & (tend.psi >= 0.0) & (self.q1 > 0.0)
+        lifting = tend.psi >= 0.0
+        if not lifting.any():  # the usual answer, at two operations
+            return tend
+        lost = self.grid.shedding & self.active[:, None] & lifting & (self.q1 > 0.0)
         if not lost.any():
             return tend
         shed(self.q1, self.m, lost, tend.u, self.ledgers, self.t, self.grid.nu, self.grid.dnu, self.q3)
@@ -201,8 +202,7 @@ class _Run:
         q3 = None if self.q3 is None else np.empty_like(self.q3)
         stage_speed = np.empty_like(tau)
         for rows, grid in self.blocks:
-            part = Tendencies(**{f.name: None if getattr(tend, f.name) is None else getattr(tend, f.name)[rows]
-                                 for f in fields(Tendencies)})
+            part = Tendencies(*(None if value is None else value[rows] for value in tend))
             q1[rows], m[rows], q3_rows, stage_speed[rows] = self._block_stages(rows, grid, part, tau[rows])
             if q3 is not None:
                 q3[rows] = q3_rows
@@ -219,10 +219,11 @@ class _Run:
                 tend = self._operator(rows, grid, q1, m, q3, self.t[rows] + tau * _stage_time(self.weights, i))
                 stage_speed = np.maximum(stage_speed, tend.speed[:, 0])
             q1_euler = q1 + tau_col * tend.L1
-            m_euler, stopped = clamp(m + tau_col * tend.R, tau_col * tend.friction)
+            m_euler = clamp(m + tau_col * tend.R, tau_col * tend.friction)
             q1 = q1_euler if a == 0.0 else a * q1_0 + (1.0 - a) * q1_euler
-            # A first stage (a = 0) is its Euler step, in which friction's stopped cells are 0 already.
-            m = m_euler if a == 0.0 else np.where(stopped, 0.0, a * m_0 + (1.0 - a) * m_euler)
+            # The cells friction stopped in this stage are 0 (``clamp``) and stay so; a first stage
+            # (a = 0) is its Euler step.
+            m = m_euler if a == 0.0 else np.where(m_euler == 0.0, 0.0, a * m_0 + (1.0 - a) * m_euler)
             # Dry cells (q₁ < q₁,tol) carry no momentum: numerical fluxes cannot hand a near-empty
             # cell a velocity, and a film thinner than the tolerance does not creep.
             m = np.where(q1 < dry, 0.0, m)

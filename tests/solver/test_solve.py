@@ -98,9 +98,9 @@ def test_paper_layer_in_the_static_band_stays_exactly_at_rest_with_every_term(om
 @given(st.floats(-10, 10), st.floats(0, 10))
 def test_friction_never_reverses_momentum(m_star, impulse):
     """The clamp reduces |m| by at most the impulse and never flips its sign (2.7)."""
-    m, stopped = clamp(np.array([m_star]), np.array([impulse]))
+    m = clamp(np.array([m_star]), np.array([impulse]))
     assert abs(m[0]) <= abs(m_star) and (m[0] == 0.0 or np.sign(m[0]) == np.sign(m_star))
-    assert stopped[0] == (abs(m_star) <= impulse)
+    assert (m[0] == 0.0) == (abs(m_star) <= impulse)  # stopped exactly where friction holds (2.8)
     assert abs(m[0]) == pytest.approx(max(abs(m_star) - impulse, 0.0), abs=1e-15)
 
 
