@@ -6,7 +6,8 @@ A cell-step is one cell advanced by one full SSP-RK step (all its stages). Each 
 figure-11(a) scene (ω = 0.34, δ = 4°, uniform H = 1, every term on) from its start for a fixed
 number of steps' worth of time, batch members differing slightly in ω so that they are genuinely
 separate scenes; CPU time (``time.process_time``) is reported beside wall time, because on a
-shared machine wall time also measures the neighbours. Also: the figure-11(a) scene at N = 1024
+shared machine wall time also measures the neighbours; each case is the least of ``--repeats`` runs
+(with the median CPU time beside it). Also: the figure-11(a) scene at N = 1024
 run to rest. Nothing here is asserted; the table goes in reports/performance.md.
 """
 
@@ -24,21 +25,26 @@ from regolith_ref import Scene, solve
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 
-def _case(base, cells, batch, t_end):
+def _case(base, cells, batch, t_end, repeats):
     scenes = [base.replace(cells=cells, t_end=t_end, output_times=(), omega=base.omega + 1e-4 * i)
               for i in range(batch)]
     solve(scenes[0].replace(t_end=t_end / 20))  # warm caches and imports
-    wall, cpu = time.perf_counter(), time.process_time()
-    results = solve(scenes)
-    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+    cpus, walls = [], []
+    for _ in range(repeats):  # the least of a few runs: the machine's own noise is ±5 %
+        wall, cpu = time.perf_counter(), time.process_time()
+        results = solve(scenes)
+        walls.append(time.perf_counter() - wall)
+        cpus.append(time.process_time() - cpu)
     cell_steps = cells * sum(r.summary["steps"] for r in results)
-    return {"cells": cells, "batch": batch, "steps": int(results[0].summary["steps"]),
-            "us_per_cell_step_cpu": 1e6 * cpu / cell_steps, "us_per_cell_step_wall": 1e6 * wall / cell_steps}
+    return {"cells": cells, "batch": batch, "steps": int(results[0].summary["steps"]), "repeats": repeats,
+            "us_per_cell_step_cpu": 1e6 * min(cpus) / cell_steps, "us_per_cell_step_wall": 1e6 * min(walls) / cell_steps,
+            "us_per_cell_step_cpu_median": 1e6 * sorted(cpus)[len(cpus) // 2] / cell_steps}
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="small sizes only (a smoke run)")
+    parser.add_argument("--repeats", type=int, default=3, help="runs of each case; the least time is reported")
     parser.add_argument("--out", type=pathlib.Path, default=ROOT / "reports" / "data" / "benchmark.json")
     args = parser.parse_args(argv)
     base = Scene.from_toml(ROOT / "scenes" / "fig11a.toml")
@@ -48,7 +54,7 @@ def main(argv=None):
     for cells in sizes:
         for batch in batches:
             # about 200 steps at every size: Δt ∝ 1/N
-            row = _case(base, cells, batch, t_end=2.0 * 1024 / cells)
+            row = _case(base, cells, batch, t_end=2.0 * 1024 / cells, repeats=1 if args.quick else args.repeats)
             rows.append(row)
             print(f"N={cells:5d} B={batch:3d}: {row['us_per_cell_step_cpu']:.3f} µs/cell-step CPU, "
                   f"{row['us_per_cell_step_wall']:.3f} wall", file=sys.stderr)

@@ -8,14 +8,16 @@ For cell averages q_j = (q₁, q₂)_j the scheme is KT (2000, (4.2)–(4.5)):
 with q^∓ the limited piecewise-linear reconstructions from the left/right cell, w = (q₁, m) the
 variables the diffusion acts on (m rather than q₂, so a layer at rest is not pushed), and a_{j+½} the
 largest spectral radius of ∂F/∂q at q^± (generated bound |T/2| + √|disc|, real or complex
-speeds). The flux depends on ν through g, b₁: it is evaluated with the face geometry.
+speeds). The flux depends on ν through g, b₁: it is evaluated with the face geometry, whose
+coefficients the grid holds (``balance.face_state`` and ``balance.cell_terms`` are straight-line
+generated programs, derivation/program.py).
 
 The state is carried as (q₁, m) with m = q₂ − εωq₁² (derivation/balance.py): dm/dt follows from
 dq₁/dt and dq₂/dt by the chain rule, and rest is m = 0 exactly. At a face beside a resting cell
 (m = 0) there is no numerical diffusion: a moving neighbour's flux enters it upwind, and nothing
 leaves it, so a static deposit neither erodes nor leaks films; it loses mass only once it yields.
-A dry cell beside a moving one is a wet/dry front and keeps the full central flux. Friction is not in this operator: it is
-returned as its bound f = q₁|ψ| tan δ for the clamp in ``friction``.
+A dry cell beside a moving one is a wet/dry front and keeps the full central flux. Friction is
+not in this operator: it is returned as its bound f = q₁|ψ| tan δ for the clamp in ``friction``.
 
 The reconstructed variables are ``numerics.variables``: q₁ and m (default), q₁ and ū₂
 ("velocity", TVD in the face velocity), or the equipotential constant C and m ("equilibrium",

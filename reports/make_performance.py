@@ -180,7 +180,19 @@ def main(argv=None):
         out += ["", f"Figure 11(a) at N = {rest['cells']} to rest (t = {rest['t_final']:.2f}, stopped = {rest['stopped']}, "
                 f"{rest['steps']} steps): {rest['cpu_s']:.2f} s CPU, {rest['wall_s']:.2f} s wall.", "",
                 "Targets from issue 4: ≤ 0.5 µs per cell-step for one scene at N = 1024, ≤ 0.25 µs for a batch "
-                "of 64, figure 11(a) at N = 1024 to rest in ≤ 15 s.", ""]
+                "of 64, figure 11(a) at N = 1024 to rest in ≤ 15 s.", "", _verdict(bench), "",
+                "Where the time goes (line profiles of the N = 1024 cases): at one scene, NumPy's cost per call "
+                "(≈ 0.5–0.8 µs for an operation on 10³ elements) over ≈ 180 calls per stage; in a batch, the "
+                "elements those calls touch (≈ 0.5 ns per element-operation, ≈ 200 element-operations per cell "
+                "and stage). What was done about each: the geometry of every kernel (1/g, α/g², √g b₁, …) is "
+                "evaluated once per scene (`balance.face_coefficients`, `cell_coefficients`); the face and cell "
+                "kernels are straight-line programs (derivation/program.py) that multiply the smallest arrays "
+                "first and drop each temporary after its last use, so a block's working set stays in cache; "
+                "q₁ and m are reconstructed as one stacked array; the limiter's θ = 1 path is the two-argument "
+                "minmod; ψ for shedding comes from the next step's tendencies; a large batch advances block by "
+                "block (`BLOCK_CELLS`), every stage of a block at once. Tried and not kept: threads over blocks "
+                "(slower on this machine: the two cores' loops contend), per-scene constants as full rows, a "
+                "ghost-cell reconstruction.", ""]
     if pyclaw:
         out += ["## The shallow-water core against PyClaw", "", pyclaw.split("\n", 1)[1] if pyclaw.startswith("#") else pyclaw]
     path = ROOT / "reports" / "performance.md"
@@ -189,6 +201,17 @@ def main(argv=None):
     tmp.replace(path)
     (ROOT / "reports" / "data").mkdir(exist_ok=True)
     (ROOT / "reports" / "data" / "work_precision.json").write_text(json.dumps({"mms": mms, "fig10": f10, "presets": presets}, indent=1) + "\n")
+
+
+def _verdict(bench):
+    """Each issue-4 target against the benchmark's numbers (CPU time, the least of its repeats)."""
+    rows = {(r["cells"], r["batch"]): r["us_per_cell_step_cpu"] for r in bench["rows"]}
+    rest = bench["fig11a_to_rest"]
+    checks = [("one scene, N = 1024", rows.get((1024, 1)), 0.5, "µs"), ("batch of 64, N = 1024", rows.get((1024, 64)), 0.25, "µs"),
+              (f"figure 11(a), N = {rest['cells']}, to rest", rest["cpu_s"] if rest["stopped"] else None, 15.0, "s")]
+    return "Measured against them: " + "; ".join(
+        f"{name} {value:.3g} {unit} ({'met' if value <= target else 'not met'})" if value is not None
+        else f"{name}: not measured" for name, value, target, unit in checks) + "."
 
 
 if __name__ == "__main__":
