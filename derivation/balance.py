@@ -12,7 +12,7 @@ import sympy as sp
 from derivation.algebra import vanishes
 from derivation.program import Program
 from derivation.geometry import alpha, beta, metric_g, mu, mu_e, nu, sqrt_g
-from derivation.gravity import A1, A2, b1_printed, b2_printed, omega, omega_th_sq, omega_th_sq_def
+from derivation.gravity import A1, A2, b1_printed, b2_printed, b2_solver, omega, omega_th_sq, omega_th_sq_def
 from derivation.special import nonzero_or_one, sign_nonzero
 
 t_, depth = sp.symbols("t depth", real=True)
@@ -173,6 +173,30 @@ assert vanishes((log_derivative + coefficient).subs(mu_e, mu), mu, nu)
 forcing = (coefficient * particular + b2_printed / (eps * b1_printed)).subs(
     {omega_th_sq: omega_th_sq_def, A2_minus_A1: A2 - A1})
 assert vanishes(forcing.subs(mu_e, mu), mu, nu)
+
+# %% [markdown]
+# ## The static balance for general φ: (2.39) at rest with the earth-pressure factor k
+# With ū₂ = 0, δ = 0, ∂/∂t = 0 but k kept, (2.39) with ψ = √g b₁ is again linear in h:
+#
+#   h' + c_k h = −b₂/(εk b₁),   c_k = (2k − 1)/(4k) · g'/g + b₁'/(2b₁),
+#
+# and k = 1 is (4.4). Its homogeneous solution is W_k = g^{−(2k−1)/(4k)} (−b₁)^{−1/2} (b₁ < 0 where
+# the layer rests), so h = W_k (C + ∫₀^ν F_k) with F_k = −b₂/(εk b₁ W_k). A layer at rest has
+# ∂ū₂/∂ν = 0, so the solver's k there is k_act (2.38): the static deposit of a scene with φ > δ is
+# this one with k = k_act, not the fluid's (4.4).
+
+# %%
+static_k = R239.subs({uf: 0, tan_delta: 0}).subs(psif, sp.sqrt(G) * b1f).subs(hf, hs).doit()
+slope_k = sp.solve(static_k, hs.diff(nu))[0]
+assert sp.simplify(slope_k.subs(k, 1) - slope_printed) == 0, "k = 1 is (4.4)"
+c_k = (2 * k - 1) / (4 * k) * G.diff(nu) / G + b1f.diff(nu) / (2 * b1f)
+assert sp.simplify(slope_k - (-b2f / (eps * k * b1f) - c_k * hs)) == 0
+W_k = G ** (-(2 * k - 1) / (4 * k)) * (-b1f) ** sp.Rational(-1, 2)
+F_k = -b2f / (eps * k * b1f * W_k)
+assert sp.simplify(sp.powsimp(sp.expand(W_k.diff(nu) / W_k + c_k))) == 0, "W_k solves the homogeneous balance"
+on_body = {G: metric_g, b1f: b1_printed, b2f: b2_solver}
+static_homogeneous = W_k.subs(on_body)
+static_forcing = F_k.subs(on_body)
 
 # %% [markdown]
 # ## Mixture flux (5.6)
@@ -408,6 +432,10 @@ EXPORTS = [
     ("equipotential_particular", particular, (mu_e, omega, eps, A2_minus_A1, omega_th_sq),
      "P = (ω_th² − ω²)/(εα(A₂ − A₁)), constant along the body: h_eq = C W + P, (4.4)."),
     ("equipotential_depth_parts", C_eq * W_eq + P_eq, (C_eq, W_eq, P_eq), "h_eq = C W + P from its parts, (4.4)."),
+    ("static_homogeneous", static_homogeneous, (nu, mu_e, omega, k, A1, A2),
+     "W_k = g^{−(2k−1)/(4k)} (−b₁)^{−1/2}: the static deposit with earth-pressure factor k is W_k (C + ∫₀^ν F_k), (2.39)."),
+    ("static_forcing", static_forcing, (nu, mu_e, omega, eps, k, A1, A2, omega_th_sq),
+     "F_k = −b₂/(εk b₁ W_k), the integrand of the static deposit's particular part, (2.39)."),
     ("equipotential_constant", C_of_h, (Hh, W_eq, P_eq),
      "The C of the equipotential through depth h at a point with parts (W, P), (4.4) solved for C."),
     ("mixture_flux", printed_56, (Q1, Q2, Q3, GG, eps, omega, eta), "Small-grain flux of (5.6)."),

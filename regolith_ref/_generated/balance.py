@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "vertical_extent"]
+__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "static_homogeneous", "static_forcing", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "vertical_extent"]
 
 
 def velocity_from_state(q1, q2, g, epsilon, omega):
@@ -140,6 +140,33 @@ def equipotential_depth_parts(C, W, P):
     Operations: 2.
     """
     return C*W + P
+
+
+def static_homogeneous(nu, mu_e, omega, k, A1, A2):
+    """W_k = g^{−(2k−1)/(4k)} (−b₁)^{−1/2}: the static deposit with earth-pressure factor k is W_k (C + ∫₀^ν F_k), (2.39).
+
+    Operations: 30.
+    """
+    _x0 = numpy.sinh(mu_e)
+    _x1 = numpy.sin(nu)**2
+    _x2 = _x0**2 + _x1
+    return _x2**(1/4)*_x2**((1/4)*(1 - 2*k)/k)/(numpy.sqrt(_x0)*numpy.sqrt(A1*numpy.cos(nu)**2 + A2*_x1 - omega**2)*numpy.sqrt(numpy.cosh(mu_e)))
+
+
+def static_forcing(nu, mu_e, omega, epsilon, k, A1, A2, omega_th_sq):
+    """F_k = −b₂/(εk b₁ W_k), the integrand of the static deposit's particular part, (2.39).
+
+    Operations: 37.
+    """
+    _x0 = numpy.sin(nu)
+    _x1 = numpy.cos(nu)
+    _x2 = k**(-1.0)
+    _x3 = numpy.sinh(mu_e)
+    _x4 = omega**2
+    _x5 = _x0**2
+    _x6 = _x3**2 + _x5
+    _x7 = A1*_x1**2 + A2*_x5 - _x4
+    return _x0*_x1*_x2*_x6**(-1/4*_x2*(1 - 2*k))*(-_x4 + omega_th_sq)/(numpy.sqrt(_x3)*_x6**(1/4)*numpy.sqrt(_x7)*epsilon*numpy.sqrt(numpy.cosh(mu_e)))
 
 
 def equipotential_constant(h, W, P):
