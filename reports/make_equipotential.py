@@ -155,15 +155,17 @@ def main(argv=None):
             "For φ ≠ δ the rest state is not (4.4) but the static balance (2.39) with its factor k "
             "(derivation/balance.py: h = W_k(C + ∫F_k), k = 1 being (4.4); `equipotential(scene, k=…)`); a "
             "layer at rest has ∂ū₂/∂ν = 0 and so k = k_act in the solver.", "",
-            "| φ (°) | ω | k_act | k_pass | moving fraction at t_end | L1 to (4.4) | L1 to k_act | L1 to k_pass |",
-            "|---|---|---|---|---|---|---|---|"]
-    out += [f"| {p:g} | {o} | {ka:.3f} | {kp:.3f} | {mf:.2e} | {e1:.3e} | {ea:.3e} | {ep:.3e} |"
+            "| φ (°) | ω | k_act | k_pass | moving fraction at t_end | L1 to (4.4) | L1 to k_act | L1 to k_pass "
+            "| nearest |", "|---|---|---|---|---|---|---|---|---|"]
+    out += [f"| {p:g} | {o} | {ka:.3f} | {kp:.3f} | {mf:.2e} | {e1:.3e} | {ea:.3e} | {ep:.3e} | "
+            f"{'—' if ka == kp else ('(4.4)', 'k_act', 'k_pass')[int(np.argmin((e1, ea, ep)))]} |"
             for p, o, ka, kp, mf, e1, ea, ep in ph]
     out += ["", "With φ = δ the three references coincide (k_act = k_pass ≈ 1). With φ > δ the layer does not come "
             "to rest by t_end: as it stretches and compresses the earth-pressure factor switches between k_act "
-            "and k_pass (2.38), and with the basal friction of 0.1° nothing damps that sloshing; its deposit stays "
-            "nearer the fluid's (4.4) than either static balance. The k_act static balance is what a layer that "
-            "has stopped must satisfy (to within the friction band); these runs never get there.", ""]
+            "and k_pass (2.38), and with a basal friction of 0.1° little damps that sloshing, so the deposit at "
+            "t_end is a moving layer's (the nearest reference is in the last column). The k_act static balance "
+            "is what a layer that has stopped must satisfy (to within the friction band); these runs do not get "
+            "there.", ""]
     out += ["", "## Lake at rest (start at the equipotential, δ = 0, ω = 0.34)", "",
             "| reconstructed | N | max|ū₂| at t = 1 | max|ū₂| at t_end | L1 drift of H |", "|---|---|---|---|---|"]
     out += [f"| {v} | {n} | {u1:.2e} | {u2:.2e} | {d:.2e} |" for v, n, u1, u2, d in lake]
