@@ -197,6 +197,10 @@ assert sp.simplify(sp.powsimp(sp.expand(W_k.diff(nu) / W_k + c_k))) == 0, "W_k s
 on_body = {G: metric_g, b1f: b1_printed, b2f: b2_solver}
 static_homogeneous = W_k.subs(on_body)
 static_forcing = F_k.subs(on_body)
+W_static, I_static = sp.symbols("W_k I_k", real=True)  # W_k(ν) and ∫₀^ν F_k
+static_depth_parts = W_static * (C_eq + I_static)
+# (W_k(C + I_k))' = −c_k W_k(C + I_k) + W_k F_k, so with the homogeneous identity above this is the proof:
+assert sp.simplify(W_k * F_k + b2f / (eps * k * b1f)) == 0, "W_k(C + ∫F_k) solves the balance"
 
 # %% [markdown]
 # ## Mixture flux (5.6)
@@ -436,6 +440,8 @@ EXPORTS = [
      "W_k = g^{−(2k−1)/(4k)} (−b₁)^{−1/2}: the static deposit with earth-pressure factor k is W_k (C + ∫₀^ν F_k), (2.39)."),
     ("static_forcing", static_forcing, (nu, mu_e, omega, eps, k, A1, A2, omega_th_sq),
      "F_k = −b₂/(εk b₁ W_k), the integrand of the static deposit's particular part, (2.39)."),
+    ("static_depth_parts", static_depth_parts, (C_eq, W_static, I_static),
+     "The static deposit h = W_k (C + I_k) from its parts, I_k = ∫₀^ν F_k, (2.39)."),
     ("equipotential_constant", C_of_h, (Hh, W_eq, P_eq),
      "The C of the equipotential through depth h at a point with parts (W, P), (4.4) solved for C."),
     ("mixture_flux", printed_56, (Q1, Q2, Q3, GG, eps, omega, eta), "Small-grain flux of (5.6)."),

@@ -54,7 +54,7 @@ def equipotential(scene, mass=None, k=None):
                                                                         body.A1, body.A2, body.omega_th_sq), nu)
 
         def depth(C):
-            return np.maximum(W * (C + integral), 0.0)
+            return np.maximum(balance.static_depth_parts(C, W, integral), 0.0)
 
     def excess(C):
         return float(np.sum(balance.mass_from_depth(depth(C), g)) * dnu) - mass

@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "static_homogeneous", "static_forcing", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "vertical_extent"]
+__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "static_homogeneous", "static_forcing", "static_depth_parts", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "vertical_extent"]
 
 
 def velocity_from_state(q1, q2, g, epsilon, omega):
@@ -167,6 +167,14 @@ def static_forcing(nu, mu_e, omega, epsilon, k, A1, A2, omega_th_sq):
     _x6 = _x3**2 + _x5
     _x7 = A1*_x1**2 + A2*_x5 - _x4
     return _x0*_x1*_x2*_x6**(-1/4*_x2*(1 - 2*k))*(-_x4 + omega_th_sq)/(numpy.sqrt(_x3)*_x6**(1/4)*numpy.sqrt(_x7)*epsilon*numpy.sqrt(numpy.cosh(mu_e)))
+
+
+def static_depth_parts(C, W_k, I_k):
+    """The static deposit h = W_k (C + I_k) from its parts, I_k = ∫₀^ν F_k, (2.39).
+
+    Operations: 2.
+    """
+    return W_k*(C + I_k)
 
 
 def equipotential_constant(h, W, P):
