@@ -59,6 +59,7 @@ BASE = {
     "inv_sqrt_g": _floats(0.3, 100.0), "inv_g": _floats(0.1, 1e4), "alpha_g2": _floats(1e-3, 1e7),
     "sqrt_g_b1": _signed(-15.0, 3.0), "sqrt_g_b2": _floats(-10.0, 10.0), "c_beta": _floats(-5e3, 5e3),
     "c_beta_p": _floats(-5e2, 5e2), "c_p": _floats(-5e2, 0.0), "v": _floats(-30.0, 30.0),
+    "W_k": _floats(1e-2, 10.0), "I_k": _floats(-100.0, 100.0),  # the static deposit's parts
     # derivation/shallow_water.py: depths either side of a dam, behind its shock, ξ = x/t
     "h_tol": _floats(1e-12, 1e-3), "xi": _floats(-10.0, 10.0), "h_l": _floats(1e-6, 10.0),
     "h_r": _floats(1e-6, 10.0), "h_m": _floats(1e-6, 10.0),
