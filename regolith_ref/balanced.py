@@ -40,9 +40,7 @@ def face_masses(q1, grid, limiter, theta, q1_tol):
     factor on their speed that keeps q₁ ≥ 0)."""
     C = balance.equipotential_constant(balance.depth_from_mass(q1, grid.g), grid.eq_W, grid.eq_P)
     dC = slopes(C, limiter, theta)
-    # C of a discrete equipotential is constant only to round-off: a slope at that level is noise,
-    # and would leave a 1e-17 residual that sets the whole layer moving (δ = 0 has no friction).
-    dC = np.where(np.abs(dC) <= 64 * np.finfo(float).eps * np.abs(C), 0.0, dC)
+    dC = np.where(_level(dC, C), 0.0, dC)
     plus, minus = _equilibrium_masses(C + 0.5 * dC, C - 0.5 * dC, grid)
     # A wet cell at the shoreline keeps its equilibrium faces too (clipped at h = 0, as the deposit
     # is), so the discrete equipotential is balanced up to its edge. Its face mean may exceed q₁:
@@ -55,6 +53,20 @@ def face_masses(q1, grid, limiter, theta, q1_tol):
     d1 = slopes(q1, limiter, theta)
     return (np.where(use, plus, q1 + 0.5 * d1), np.where(use, minus, q1 - 0.5 * d1), C, use,
             np.where(use, np.maximum(excess, 1.0), 1.0))
+
+
+def _level(dC, C):
+    """C of a discrete equipotential is constant only to round-off: a difference at that level is
+    noise, and would leave a 1e-17 residual that sets the whole layer moving (δ = 0 has no friction)."""
+    return np.abs(dC) <= 64 * np.finfo(float).eps * np.abs(C)
+
+
+def level_faces(C, use, dry):
+    """Faces where the equipotential is balanced, whatever friction holds: between two cells
+    reconstructed through the same constant C, and at a shoreline, between such a cell and a dry
+    one (closed, the face gives the cell its own equilibrium pressure, which its source balances)."""
+    use_r = ahead(use)
+    return (use & use_r & _level(ahead(C) - C, C)) | (use & ahead(dry)) | (dry & use_r)
 
 
 def source_at_rest(q1, C, grid, q1_tol):

@@ -118,25 +118,41 @@ def _reconstruct(q1, m, u, grid, numerics, q1_tol):
     return q1_f, m_f, None
 
 
-def _resting_faces(fluxes, sides, p, rest, rest_r, dry):
-    """The face fluxes (H₁, H₂ out of j, H₂ into j + 1[, H₃]) with the rules of faces beside a
-    resting cell, from the central fluxes and each side's own (mass, momentum[, small-grain]) flux.
+def holding_faces(q1, psi, S, friction, k, grid):
+    """Faces whose control volume, from centre j to centre j + 1, friction holds: the driving force
+    on it, the centre-pressure difference of (4.3) over Δν plus the cells' mean source, is within
+    the mean friction bound, |(p̂ⱼ − p̂ⱼ₊₁)/Δν + ½(Sⱼ + Sⱼ₊₁)| ≤ ½(fⱼ + fⱼ₊₁). This is the yield
+    criterion (3.6) with its pressure gradient taken across the face: a resting cell's own
+    reconstructed slope is zero at a crest or a deposit's edge (minmod), and would hide it."""
+    p = balance.flux_pressure_m(q1, grid.g, psi, grid.epsilon, k)
+    drive = (p - ahead(p)) / grid.dnu + 0.5 * (S + ahead(S))
+    return np.abs(drive) <= 0.5 * (friction + ahead(friction))
 
-    A resting cell gives no mass through a face, neither by transport nor by the scheme's
-    diffusion: between two resting cells the face is closed; between a resting and a moving cell
-    it carries the moving side's own flux if that flows into the resting cell (upwind), else
-    nothing. A deposit thus loses mass only once it yields (m ≠ 0). Across a closed face each cell
-    feels its own side's pressure, so a dry cell beside a deposit is not pushed. A dry cell
-    (q₁ < q₁,tol) beside a moving one is a wet/dry front, not a deposit: the face keeps the full
-    central flux, so the front cell gets mass with its momentum and its velocity stays bounded by
-    the local speeds (upwind transport alone would hand it the mover's pressure with almost no
-    mass: ū → ∞ and Δt collapses)."""
+
+def _resting_faces(fluxes, sides, p, rest, rest_r, dry, holds):
+    """The face fluxes (H₁, H₂ out of j, H₂ into j + 1[, H₃]) with the rules of faces beside a
+    resting cell, from the central fluxes, each side's own (mass, momentum[, small-grain]) flux
+    and the faces friction holds (``holding_faces``).
+
+    Rest is decided face by face. A face beside a resting cell that friction holds is closed: no
+    mass crosses it, neither by transport nor by the scheme's diffusion, and each cell feels its
+    own side's pressure, so an admissible deposit stays exactly at rest (no creep by numerical
+    diffusion) and a dry cell beside it is not pushed. A face that friction does not hold has
+    yielded: it carries the full central flux, whose diffusion starts the flow, also from a crest
+    or a deposit's edge. A moving cell that flows into a resting one enters it upwind whether or
+    not the face holds (its central flux would also draw the resting cell's mass out against the
+    flow). A dry cell (q₁ < q₁,tol) beside a moving one is a wet/dry front, not a deposit: the face
+    keeps the full central flux, so the front cell gets mass with its momentum and its velocity
+    stays bounded by the local speeds (upwind transport alone would hand it the mover's pressure
+    with almost no mass: ū → ∞ and Δt collapses). Between two dry cells the face is closed: a
+    film below the dry tolerance does not move."""
     (f1_l, f1_r), (f2_l, f2_r) = sides[0], sides[1]
-    front = (dry & ~rest_r) | (~rest & ahead(dry))
+    dry_r = ahead(dry)
+    front = (dry & ~rest_r) | (~rest & dry_r)
     upwind = (rest ^ rest_r) & ~front
     into_l = upwind & rest & (f1_r < 0.0)  # the moving right cell flows into the resting left one
     into_r = upwind & rest_r & (f1_l > 0.0)
-    closed = (rest | rest_r) & ~(into_l | into_r | front)
+    closed = (rest | rest_r) & ~(into_l | into_r | front) & (holds | (dry & dry_r))
     H1 = np.where(closed, 0.0, np.where(into_l, f1_r, np.where(into_r, f1_l, fluxes[0])))
     H2 = np.where(into_l, f2_r, np.where(into_r, f2_l, fluxes[1]))
     H3 = None
@@ -145,10 +161,11 @@ def _resting_faces(fluxes, sides, p, rest, rest_r, dry):
     return H1, np.where(closed, p[0], H2), np.where(closed, p[1], H2), H3
 
 
-def _face_fluxes(q1, m, u, u_ahead, rest, grid, numerics, q1_tol, q3, eta):
+def _face_fluxes(q1, m, u, u_ahead, rest, grid, numerics, q1_tol, q3, eta, cell):
     """KT face fluxes (H₁, H₂ out of j, H₂ into j + 1, H₃ or None), the faces' local speeds a and
-    the well-balanced option's state (``_reconstruct``). Its own function so that the face arrays
-    are freed before the cell terms are formed."""
+    the well-balanced option's state (``_reconstruct``); ``cell`` = (ψ, S, f, k) of the cells, for
+    the faces friction holds. Its own function so that the face arrays are freed before the cell
+    terms are combined."""
     limiter, theta, _ = numerics
     q1_f, m_f, equilibrium = _reconstruct(q1, m, u, grid, numerics, q1_tol)
     any_rest = bool(rest.any())
@@ -173,7 +190,13 @@ def _face_fluxes(q1, m, u, u_ahead, rest, grid, numerics, q1_tol, q3, eta):
     diffused = [q1_f, m_f] + ([q3_f] if q3 is not None else [])
     fluxes = [central_flux(f[0], f[1], w[0], w[1], a) for f, w in zip(sides, diffused)]
     if any_rest:
-        H1, H2_out, H2_in, H3 = _resting_faces(fluxes, sides, p, rest, rest_r, q1 < q1_tol)
+        dry = q1 < q1_tol
+        holds = holding_faces(q1, *cell, grid)
+        if equilibrium is not None:  # a discrete equipotential holds by its balance, not by friction
+            from regolith_ref import balanced
+
+            holds |= balanced.level_faces(equilibrium[0], equilibrium[1], dry)
+        H1, H2_out, H2_in, H3 = _resting_faces(fluxes, sides, p, rest, rest_r, dry, holds)
     else:
         H1, H2_out, H2_in, H3 = fluxes[0], fluxes[1], fluxes[1], fluxes[2] if q3 is not None else None
     return (H1, H2_out, H2_in, H3), a, equilibrium
@@ -185,13 +208,13 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
     eps, omega = grid.epsilon, grid.omega
     u, v = balance.cell_velocity(q1, m, grid.inv_sqrt_g, q1_tol)
     u_ahead = ahead(u)
-    (H1, H2_out, H2_in, H3), a, equilibrium = _face_fluxes(q1, m, u, u_ahead, m == 0.0, grid, numerics, q1_tol,
-                                                          q3, eta)
-    # Δt still respects the closed faces' speeds: a resting layer may yield within the step.
-    speed = np.maximum.reduce(a, axis=-1, keepdims=True)
     k_cell = _earth_pressure(grid, u_ahead - behind(u))
     psi, S, friction = balance.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
                                           grid.c_beta_p, eps, omega, k_cell, grid.tan_delta)
+    (H1, H2_out, H2_in, H3), a, equilibrium = _face_fluxes(q1, m, u, u_ahead, m == 0.0, grid, numerics, q1_tol,
+                                                          q3, eta, (psi, S, friction, k_cell))
+    # Δt still respects the closed faces' speeds: a resting layer may yield within the step.
+    speed = np.maximum.reduce(a, axis=-1, keepdims=True)
     if equilibrium is not None:
         from regolith_ref import balanced
 

@@ -39,8 +39,6 @@ def dune_at(s, nu0):
 DIFFERS = {
     "so the prograde side of the final dune holds more mass":
         "the faster prograde front overshoots π/2 and comes to rest on the retrograde side",
-    "the δ = 4° deposit piles higher than δ = 2° or 0°":
-        "the δ = 2° layer is still sloshing at t_end and its crest is taller",
     "at ω = 0.99 the dune sits at ν > π":
         "the crest shift is a few cells: at N = 256 it lands on the other side of π",
     "at ω = 1.04 the dune shifts back to the major axis":
