@@ -203,6 +203,42 @@ static_depth_parts = W_static * (C_eq + I_static)
 assert sp.simplify(W_k * F_k + b2f / (eps * k * b1f)) == 0, "W_k(C + ∫F_k) solves the balance"
 
 # %% [markdown]
+# ## The yield criterion (3.6) at rest, and the deposit at the Coulomb limit
+# (3.6) is (2.39) at rest: its left side is the driving force that friction must hold. Divided by
+# ψh (ψ = √g b₁ < 0 at rest, h > 0) it is the drive per unit of the Coulomb bound's |ψ|h,
+#
+#   D = b₂/b₁ + εk(h′ + c_k h),   regolith at ν rests only if |D| ≤ tan δ,
+#
+# with the same c_k as the static balance, so D = b₂/b₁ + εk W_k (h/W_k)′. D = 0 is the static
+# deposit above; the deposit at the Coulomb limit, D = s tan δ (s = +1 where the layer is held
+# against sliding towards −ν, so h′ > 0 at b₂ = 0, and s = −1 on the other flank), is again linear:
+# h = W_k (C + ∫ F_lim) with F_lim = (s tan δ − b₂/b₁)/(εk W_k).
+
+# %%
+h36, dh36, s_lim = sp.symbols("h dh s", real=True)
+CURV, PRES = sp.symbols("c_curv c_pres", real=True)  # the curvature and pressure switches, 1 or 0
+psi_rest = sp.sqrt(G) * b1f
+lhs_36 = sp.sqrt(G) * b2f * hs + eps / (2 * G) * (k * (G * psi_rest * hs**2).diff(nu)
+                                                 - CURV * PRES * B * (k + 1) * psi_rest * hs**2)  # (3.6), left side
+assert sp.simplify(lhs_36.subs({CURV: 1, PRES: 1}) + static_k) == 0, "(3.6) is (2.39) at rest"
+drive_form = b2f / b1f + eps * k * (hs.diff(nu) + c_k * hs)
+assert sp.simplify(lhs_36.subs({CURV: 1, PRES: 1}) / (psi_rest * hs) - drive_form) == 0
+assert sp.simplify(sp.powsimp(sp.expand(drive_form - (b2f / b1f + eps * k * W_k * (hs / W_k).diff(nu))))) == 0
+F_lim = (s_lim * tan_delta - b2f / b1f) / (eps * k * W_k)
+Y_lim = sp.Function("Y")(nu)  # C + ∫ F_lim
+limit_check = drive_form.subs(hs, W_k * Y_lim).doit().subs(Y_lim.diff(nu), F_lim)
+assert sp.simplify(sp.powsimp(sp.expand(limit_check - s_lim * tan_delta))) == 0, "W_k(C + ∫F_lim) is at the Coulomb limit"
+# The solver's switches change the algebra: curvature or pressure off drops the β pressure source,
+# pressure off also k. Written without 1/k, so that k = 0 (pressure off) leaves D = b₂/b₁.
+drive_switched = b2f / b1f + eps * (k * hs.diff(nu) + hs * (k * G.diff(nu) / G * sp.Rational(3, 4)
+                                                           + k * b1f.diff(nu) / (2 * b1f)
+                                                           - CURV * PRES * (k + 1) * G.diff(nu) / (4 * G)))
+assert sp.simplify(lhs_36 / (psi_rest * hs) - drive_switched) == 0
+yield_drive = drive_switched.subs(hs.diff(nu), dh36).subs(hs, h36).subs(on_body).doit()
+coulomb_limit_forcing = F_lim.subs(on_body)
+
+
+# %% [markdown]
 # ## Mixture flux (5.6)
 # Inverse grading (5.5) puts the small grains in μ ≤ hΦ̄, the velocity profile is
 # u₂ = ū₂(η + 2(1 − η)μ/h), so h·\overline{u₂Φ} = ∫₀^{hΦ̄} u₂ dμ. With q₃ = ghΦ̄:
@@ -286,7 +322,6 @@ assert sp.expand(big_speed_factor - lambda_3 - (1 - eta) * (1 - Phi)) == 0  # �
 # multiplies the β sources, c_pres (1 or 0) the pressure source.
 
 # %%
-CURV, PRES = sp.symbols("c_curv c_pres", real=True)
 B2 = sp.Symbol("b2", real=True)
 u_face = velocity_desingularised
 m_face = SQRT * Q1 * u_face
@@ -442,6 +477,13 @@ EXPORTS = [
      "F_k = −b₂/(εk b₁ W_k), the integrand of the static deposit's particular part, (2.39)."),
     ("static_depth_parts", static_depth_parts, (C_eq, W_static, I_static),
      "The static deposit h = W_k (C + I_k) from its parts, I_k = ∫₀^ν F_k, (2.39)."),
+    ("yield_drive", yield_drive, (h36, dh36, nu, mu_e, omega, eps, k, CURV, PRES, A1, A2, omega_th_sq),
+     "The drive of (3.6) at rest per unit of the Coulomb bound's |ψ|h: b₂/b₁ + εk(h′ + c_k h) at depth h, "
+     "slope h′ = dh (with the solver's curvature and pressure switches); regolith rests only where "
+     "|drive| ≤ tan δ."),
+    ("coulomb_limit_forcing", coulomb_limit_forcing, (nu, mu_e, omega, eps, k, tan_delta, s_lim, A1, A2, omega_th_sq),
+     "F_lim = (s tan δ − b₂/b₁)/(εk W_k): the deposit at the Coulomb limit of (3.6) is W_k (C + ∫ F_lim), "
+     "s = +1 where it is held against sliding towards −ν, −1 towards +ν."),
     ("equipotential_constant", C_of_h, (Hh, W_eq, P_eq),
      "The C of the equipotential through depth h at a point with parts (W, P), (4.4) solved for C."),
     ("mixture_flux", printed_56, (Q1, Q2, Q3, GG, eps, omega, eta), "Small-grain flux of (5.6)."),

@@ -13,8 +13,9 @@ import math
 import numpy as np
 from scipy.optimize import brentq
 
-from regolith_ref._generated import balance, geometry
+from regolith_ref._generated import balance, geometry, statics
 from regolith_ref.body import Body
+from regolith_ref.grid import at_omega_th
 from regolith_ref.initial import vertical_extent
 
 
@@ -36,7 +37,7 @@ def equipotential(scene, mass=None, k=None):
         raise ValueError(f"rotation.omega must satisfy |omega| < omega_sh = {body.omega_sh:.6g}: "
                          "above it no equipotential keeps the layer on the body")
     dnu = 2 * math.pi / scene.cells
-    nu = (np.arange(scene.cells) + 0.5) * dnu
+    nu = cell_centres(scene.cells)
     g, sqrt_g = geometry.metric_g(nu, scene.mu_e), geometry.sqrt_g(nu, scene.mu_e)
     if mass is None:
         mass = float(np.sum(balance.mass_from_vertical_extent(vertical_extent(scene, nu), sqrt_g)) * dnu)
@@ -69,10 +70,46 @@ def equipotential(scene, mass=None, k=None):
     return Equipotential(nu=nu, h=h, H=balance.vertical_extent(balance.mass_from_depth(h, g), sqrt_g), C=C, mass=mass)
 
 
-def _integral_from_zero(f, nu):
-    """∫₀^{ν_j} f at each ν_j (increasing): 8-point Gauss–Legendre on each [ν_{j−1}, ν_j], summed."""
+def coulomb_limit(scene, nu_crest, h_crest, k=None):
+    """The deposit at the Coulomb limit of (3.6) through depth ``h_crest`` at ``nu_crest``, on the
+    scene's cell centres: h = W_k(C + ∫ F_lim) held against sliding away from the crest on both
+    sides (s = +1 before it, −1 after it; derivation/balance.py), on the arc within π of the crest,
+    0 where it falls below 0. ``k`` defaults to k_act, the factor of a layer at rest (2.38)."""
+    body = Body(scene.mu_e)
+    if k is None:
+        k = statics.earth_pressure_active(math.radians(scene.phi_deg), math.radians(scene.delta_deg))
+    tan_delta = math.tan(math.radians(scene.delta_deg))
+    omega_th_sq = scene.omega * scene.omega if at_omega_th(body, scene.omega) else body.omega_th_sq
+    nu = cell_centres(scene.cells)
+    arc = nu_crest + np.remainder(nu - nu_crest + math.pi, 2 * math.pi) - math.pi  # within π of the crest
+
+    def forcing(side):
+        return lambda x: balance.coulomb_limit_forcing(x, scene.mu_e, scene.omega, scene.epsilon, k, tan_delta, side,
+                                                       body.A1, body.A2, omega_th_sq)
+
+    W = balance.static_homogeneous(arc, scene.mu_e, scene.omega, k, body.A1, body.A2)
+    W_crest = float(balance.static_homogeneous(nu_crest, scene.mu_e, scene.omega, k, body.A1, body.A2))
+    before, after = arc < nu_crest, arc >= nu_crest
+    integral = np.zeros_like(arc)
+    integral[before] = _integral_from(forcing(1.0), nu_crest, arc[before][::-1])[::-1]
+    integral[after] = _integral_from(forcing(-1.0), nu_crest, arc[after])
+    return np.maximum(balance.static_depth_parts(h_crest / W_crest, W, integral), 0.0)
+
+
+def cell_centres(cells):
+    """ν_j = (j + ½)Δν, Δν = 2π/N."""
+    return (np.arange(cells) + 0.5) * (2 * math.pi / cells)
+
+
+def _integral_from(f, start, nu):
+    """∫_start^{ν_j} f at each ν_j (monotone away from ``start``): 8-point Gauss–Legendre per interval."""
     x, w = np.polynomial.legendre.leggauss(8)
-    lo = np.concatenate(([0.0], nu[:-1]))
+    lo = np.concatenate(([start], nu[:-1]))
     half = 0.5 * (nu - lo)
     points = (lo + half)[:, None] + half[:, None] * x[None, :]
     return np.cumsum(half * (f(points) @ w))
+
+
+def _integral_from_zero(f, nu):
+    """∫₀^{ν_j} f at each ν_j (increasing)."""
+    return _integral_from(f, 0.0, nu)

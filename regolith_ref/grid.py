@@ -57,7 +57,7 @@ def grid_rows(grid, rows):
     return replace(grid, **per_scene)
 
 
-def _at_omega_th(body, omega):
+def at_omega_th(body, omega):
     """ω² within rounding of ω_th² (no double squares to it exactly): b₂ ∝ ω_th² − ω² is then zero,
     not the 1e-17 of the rounding, which would set a frictionless layer at ω_th moving (§3.2)."""
     return abs(omega * omega - body.omega_th_sq) <= 4 * np.finfo(float).eps * body.omega_th_sq
@@ -92,7 +92,7 @@ def build_grid(scenes):
                                                                       b.omega_th_sq)))
     sqrt_g, sqrt_g_face = (rows(lambda b, s: geometry.sqrt_g(x, b.mu_e)) for x in (nu, nu_face))
     b1, b1_face = (rows(lambda b, s: b.b1(x, s.omega)) for x in (nu, nu_face))
-    b2 = rows(lambda b, s: b.b2(nu, s.omega) if not _at_omega_th(b, s.omega) else np.zeros_like(nu))
+    b2 = rows(lambda b, s: b.b2(nu, s.omega) if not at_omega_th(b, s.omega) else np.zeros_like(nu))
     beta = rows(lambda b, s: geometry.beta(nu) * np.ones_like(nu))
     alpha = column(lambda b, s: b.alpha if s.curvature else 0.0)  # in ψ and the speeds
     epsilon = column(lambda b, s: s.epsilon)

@@ -13,9 +13,12 @@ coefficients the grid holds (``balance.face_state`` and ``balance.cell_terms`` a
 generated programs, derivation/program.py).
 
 The state is carried as (q₁, m) with m = q₂ − εωq₁² (derivation/balance.py): dm/dt follows from
-dq₁/dt and dq₂/dt by the chain rule, and rest is m = 0 exactly. At a face beside a resting cell
-(m = 0) there is no numerical diffusion: a moving neighbour's flux enters it upwind, and nothing
-leaves it, so a static deposit neither erodes nor leaks films; it loses mass only once it yields.
+dq₁/dt and dq₂/dt by the chain rule, and rest is m = 0 exactly. Whether a resting cell (m = 0)
+stays at rest is decided face by face by the yield criterion (3.6): a face beside it that friction
+holds (``holding_faces``: the force on the control volume between the two centres, pressure
+gradient included, within the friction bound) is closed, so an admissible deposit neither erodes
+nor leaks films; a face that friction does not hold carries the full central flux, whose diffusion
+starts the flow, also from a crest or a deposit's edge where the cell's own slope is zero.
 A dry cell beside a moving one is a wet/dry front and keeps the full central flux. Friction is
 not in this operator: it is returned as its bound f = q₁|ψ| tan δ for the clamp in ``friction``.
 
@@ -118,15 +121,39 @@ def _reconstruct(q1, m, u, grid, numerics, q1_tol):
     return q1_f, m_f, None
 
 
-def holding_faces(q1, psi, S, friction, k, grid):
-    """Faces whose control volume, from centre j to centre j + 1, friction holds: the driving force
-    on it, the centre-pressure difference of (4.3) over Δν plus the cells' mean source, is within
-    the mean friction bound, |(p̂ⱼ − p̂ⱼ₊₁)/Δν + ½(Sⱼ + Sⱼ₊₁)| ≤ ½(fⱼ + fⱼ₊₁). This is the yield
-    criterion (3.6) with its pressure gradient taken across the face: a resting cell's own
-    reconstructed slope is zero at a crest or a deposit's edge (minmod), and would hide it."""
+def _face_drive(q1, psi, S, friction, k, grid):
+    """The driving force on the control volume from centre j to centre j + 1, the centre-pressure
+    difference of (4.3) over Δν plus the cells' mean source, (p̂ⱼ − p̂ⱼ₊₁)/Δν + ½(Sⱼ + Sⱼ₊₁), and
+    its friction bound ½(fⱼ + fⱼ₊₁)."""
     p = balance.flux_pressure_m(q1, grid.g, psi, grid.epsilon, k)
-    drive = (p - ahead(p)) / grid.dnu + 0.5 * (S + ahead(S))
-    return np.abs(drive) <= 0.5 * (friction + ahead(friction))
+    return (p - ahead(p)) / grid.dnu + 0.5 * (S + ahead(S)), 0.5 * (friction + ahead(friction))
+
+
+def holding_faces(q1, psi, S, friction, k, grid):
+    """Faces whose control volume friction holds, |drive| ≤ bound (``_face_drive``): the yield
+    criterion (3.6) with its pressure gradient taken across the face. A resting cell's own
+    reconstructed slope is zero at a crest or a deposit's edge (minmod), and would hide it."""
+    drive, bound = _face_drive(q1, psi, S, friction, k, grid)
+    return np.abs(drive) <= bound
+
+
+def holding_ratio(q1, m, grid, q1_tol):
+    """|drive|/bound of every face at the state (q₁, m): ≤ 1 where friction holds it (0 where
+    nothing drives it, ∞ where something does and nothing resists)."""
+    drive, bound = _face_drive(q1, *_cell_terms(q1, m, grid, q1_tol)[2:], grid)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(drive == 0.0, 0.0, np.abs(drive) / bound)
+
+
+def _cell_terms(q1, m, grid, q1_tol):
+    """(ū₂, ū₂ of the next cell, ψ, S, f, k) of every cell: velocity, (2.33b), the sources of
+    (4.3) but friction, the friction bound and the earth-pressure factor (2.38)."""
+    u, v = balance.cell_velocity(q1, m, grid.inv_sqrt_g, q1_tol)
+    u_ahead = ahead(u)
+    k = _earth_pressure(grid, u_ahead - behind(u))
+    psi, S, friction = balance.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
+                                          grid.c_beta_p, grid.epsilon, grid.omega, k, grid.tan_delta)
+    return u, u_ahead, psi, S, friction, k
 
 
 def _resting_faces(fluxes, sides, p, rest, rest_r, dry, holds):
@@ -205,12 +232,7 @@ def _face_fluxes(q1, m, u, u_ahead, rest, grid, numerics, q1_tol, q3, eta, cell)
 def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
     """The semi-discrete right-hand sides at (q₁, m), and of q₃ (5.6) for a mixture with
     profile parameter ``eta``; ``source`` = (s₁, s₂[, s₃]) added to (4.2)–(4.3)[, (5.6)]."""
-    eps, omega = grid.epsilon, grid.omega
-    u, v = balance.cell_velocity(q1, m, grid.inv_sqrt_g, q1_tol)
-    u_ahead = ahead(u)
-    k_cell = _earth_pressure(grid, u_ahead - behind(u))
-    psi, S, friction = balance.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
-                                          grid.c_beta_p, eps, omega, k_cell, grid.tan_delta)
+    u, u_ahead, psi, S, friction, k_cell = _cell_terms(q1, m, grid, q1_tol)
     (H1, H2_out, H2_in, H3), a, equilibrium = _face_fluxes(q1, m, u, u_ahead, m == 0.0, grid, numerics, q1_tol,
                                                           q3, eta, (psi, S, friction, k_cell))
     # Δt still respects the closed faces' speeds: a resting layer may yield within the step.
@@ -227,7 +249,7 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
     if source is not None:
         L1 = L1 + source[0]
         L2 = L2 + source[1]
-    R = balance.momentum_tendency(L1, L2, q1, eps, omega)
+    R = balance.momentum_tendency(L1, L2, q1, grid.epsilon, grid.omega)
     L3 = None
     if q3 is not None:
         L3 = (behind(H3) - H3) / grid.dnu

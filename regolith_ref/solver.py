@@ -23,6 +23,7 @@ import numpy as np
 
 from regolith_ref import mixture
 from regolith_ref._generated import balance
+from regolith_ref.admissibility import admissibility
 from regolith_ref.friction import clamp
 from regolith_ref.grid import build_grid, grid_rows
 from regolith_ref.initial import initial_state as make_initial_state
@@ -283,6 +284,7 @@ class _Run:
             "mass_shed_prograde": ledger.total(+1), "mass_shed_retrograde": ledger.total(-1),
             "rejected_steps": int(self.rejected[b]),
             "stop_reason": "rest" if self.stopped[b] and self.t_final[b] < scene.t_end else "t_end",
+            **_yield_summary(admissibility(scene, self.q1[b], self.m[b], float(self.q1_tol[b, 0]))),
         }
         phi = None
         if scene.mixture is not None:
@@ -292,6 +294,16 @@ class _Run:
                                        ledger, grid.dnu)
         return Result(scene=scene, nu=grid.nu.copy(), t=t, h=h, u=u, H=H, q1=q1,
                       q2=balance.q2_from_momentum(m, q1, eps, omega), summary=summary, shed=ledger.arrays(), phi=phi)
+
+
+def _yield_summary(check):
+    """The final state's yield check (``admissibility``): the largest ratios (None where a face
+    is driven against no bound at all, δ = 0) and whether friction holds every resting face."""
+    def finite(x):
+        return x if np.isfinite(x) else None
+
+    return {"yield_ratio_max": finite(check.max_face_ratio), "yield_ratio_profile_max": finite(check.max_profile_ratio),
+            "admissible": bool(check.admissible)}
 
 
 def _stage_time(weights, i):

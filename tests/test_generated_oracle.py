@@ -60,6 +60,7 @@ BASE = {
     "sqrt_g_b1": _signed(-15.0, 3.0), "sqrt_g_b2": _floats(-10.0, 10.0), "c_beta": _floats(-5e3, 5e3),
     "c_beta_p": _floats(-5e2, 5e2), "c_p": _floats(-5e2, 0.0), "v": _floats(-30.0, 30.0),
     "W_k": _floats(1e-2, 10.0), "I_k": _floats(-100.0, 100.0),  # the static deposit's parts
+    "dh": _floats(-100.0, 100.0), "s": st.sampled_from([-1.0, 1.0]),  # (3.6) at rest: h′, the limit's side
     # derivation/shallow_water.py: depths either side of a dam, behind its shock, ξ = x/t
     "h_tol": _floats(1e-12, 1e-3), "xi": _floats(-10.0, 10.0), "h_l": _floats(1e-6, 10.0),
     "h_r": _floats(1e-6, 10.0), "h_m": _floats(1e-6, 10.0),
@@ -68,7 +69,7 @@ BASE = {
 OVERRIDES = {"static_bound_upper": {"tan_delta": _floats(1e-8, 3.0)},
              "static_bound_lower": {"tan_delta": _floats(1e-8, 3.0)}}
 MU_RANGE = {"near_circle": (SWITCH, 50.0), "near_flat": (1e-6, SWITCH)}
-DISCRETE = {"sigma", "sign", "c_curv", "c_pres"}
+DISCRETE = {"sigma", "sign", "s", "c_curv", "c_pres"}
 
 
 def _exports():

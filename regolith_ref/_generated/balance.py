@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "static_homogeneous", "static_forcing", "static_depth_parts", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "vertical_extent"]
+__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "static_homogeneous", "static_forcing", "static_depth_parts", "yield_drive", "coulomb_limit_forcing", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "vertical_extent"]
 
 
 def velocity_from_state(q1, q2, g, epsilon, omega):
@@ -175,6 +175,45 @@ def static_depth_parts(C, W_k, I_k):
     Operations: 2.
     """
     return W_k*(C + I_k)
+
+
+def yield_drive(h, dh, nu, mu_e, omega, epsilon, k, c_curv, c_pres, A1, A2, omega_th_sq):
+    """The drive of (3.6) at rest per unit of the Coulomb bound's |ψ|h: b₂/b₁ + εk(h′ + c_k h) at depth h, slope h′ = dh (with the solver's curvature and pressure switches); regolith rests only where |drive| ≤ tan δ.
+
+    Operations: 55.
+    """
+    _x0 = omega**2
+    _x1 = numpy.cos(nu)
+    _x2 = numpy.sin(nu)
+    _x3 = _x1*_x2
+    _x4 = _x2**2
+    _x5 = -A1*_x1**2 - A2*_x4 + _x0
+    _x6 = numpy.cosh(mu_e)
+    _x7 = numpy.sinh(mu_e)
+    _x8 = 1/(_x5*_x6*_x7)
+    _x9 = _x4 + _x7**2
+    _x10 = _x3/_x9
+    _x11 = numpy.sqrt(_x9)
+    _x12 = 2*_x3
+    _x13 = _x6*_x7
+    return _x3*_x8*(-_x0 + omega_th_sq) + epsilon*(dh*k + h*(-1/2*_x10*c_curv*c_pres*(k + 1) + (3/2)*_x10*k + (1/2)*_x11*_x8*k*(-_x13*_x3*_x5/_x9**(3/2) + _x13*(A1*_x12 - A2*_x12)/_x11)))
+
+
+def coulomb_limit_forcing(nu, mu_e, omega, epsilon, k, tan_delta, s, A1, A2, omega_th_sq):
+    """F_lim = (s tan δ − b₂/b₁)/(εk W_k): the deposit at the Coulomb limit of (3.6) is W_k (C + ∫ F_lim), s = +1 where it is held against sliding towards −ν, −1 towards +ν.
+
+    Operations: 42.
+    """
+    _x0 = k**(-1.0)
+    _x1 = numpy.sinh(mu_e)
+    _x2 = numpy.cosh(mu_e)
+    _x3 = numpy.sin(nu)
+    _x4 = _x3**2
+    _x5 = _x1**2 + _x4
+    _x6 = omega**2
+    _x7 = numpy.cos(nu)
+    _x8 = A1*_x7**2 + A2*_x4 - _x6
+    return _x0*numpy.sqrt(_x1)*numpy.sqrt(_x2)*_x5**(-1/4*_x0*(1 - 2*k))*numpy.sqrt(_x8)*(s*tan_delta + _x3*_x7*(-_x6 + omega_th_sq)/(_x1*_x2*_x8))/(_x5**(1/4)*epsilon)
 
 
 def equipotential_constant(h, W, P):
