@@ -17,6 +17,10 @@ from regolith_ref.body import MU_E_MAX, MU_E_MIN
 LIMITERS = ("minmod", "mc", "none")
 INTEGRATORS = ("ssp-rk2", "ssp-rk3")
 VARIABLES = ("momentum", "velocity", "equilibrium")
+# Far beyond the paper's ranges (|ω| ~ ω_sh ≈ 1, H ~ 1) yet far from overflow and underflow: at
+# |ω| = 1e6 on μ_E = 50 the effective gravity is ~1e33 (ω² cosh²μ_E); H = 1e±300 breaks the first step.
+OMEGA_MAX = 1e6
+H_MIN, H_MAX = 1e-6, 1e6
 
 
 class SceneError(ValueError):
@@ -93,6 +97,8 @@ class Scene:
             raise SceneError(f"scene file {str(path)!r} cannot be read: {error.strerror}") from None
         except tomllib.TOMLDecodeError as error:
             raise SceneError(f"scene file {str(path)!r} is not valid TOML: {error}") from None
+        except UnicodeDecodeError:
+            raise SceneError(f"scene file {str(path)!r} is not UTF-8 text (TOML files are UTF-8)") from None
         return cls.from_dict(mapping)
 
     @classmethod
@@ -198,7 +204,7 @@ def _range(lo, hi, lo_open, hi_open):
 def _validate(scene):
     key = _KEY.get
     _number(key("mu_e"), scene.mu_e, MU_E_MIN, MU_E_MAX)
-    _number(key("omega"), scene.omega, -math.inf, math.inf)
+    _number(key("omega"), scene.omega, -OMEGA_MAX, OMEGA_MAX)
     _number(key("delta_deg"), scene.delta_deg, 0.0, 90.0, hi_open=True)
     if scene.phi_deg is not None:
         _number(key("phi_deg"), scene.phi_deg, scene.delta_deg, 90.0, hi_open=True)
@@ -207,14 +213,14 @@ def _validate(scene):
     if not isinstance(init, Initial):
         raise SceneError("initial must be an Initial")
     if init.kind == "uniform":
-        _number("initial.H", init.H, 0.0, math.inf, lo_open=True)
+        _number("initial.H", init.H, H_MIN, H_MAX)
     elif init.kind == "dune":
         _number("initial.nu0", init.nu0, -math.inf, math.inf)
-        _number("initial.amplitude", init.amplitude, 0.0, math.inf)
+        _number("initial.amplitude", init.amplitude, 0.0, H_MAX)
         _number("initial.width", init.width, 0.0, math.pi, lo_open=True)
-        _number("initial.base", init.base, 0.0, math.inf)
-        if init.amplitude + init.base <= 0.0:
-            raise SceneError("initial.amplitude + initial.base must be > 0 (the layer would be empty)")
+        _number("initial.base", init.base, 0.0, H_MAX)
+        if init.amplitude + init.base < H_MIN:
+            raise SceneError(f"initial.amplitude + initial.base must be >= {H_MIN:g} (the layer would be dry)")
         if init.base == 0.0 and isinstance(scene.cells, int) and scene.cells >= 8 and not _dune_reaches_a_cell(scene):
             dnu = 2 * math.pi / scene.cells  # at width ≥ Δν/60 the nearest centre is ≤ 30 widths away
             raise SceneError(f"initial.width must be >= {dnu / 60:.3g} (Δν/60) when initial.base = 0: on "
