@@ -1,21 +1,37 @@
 """The ``regolith`` command: a thin layer over the API.
 
-Bad input exits with status 2 and one line on stderr naming the flag and its allowed range.
+It never prints a traceback. Bad input (a flag, a scene, an output location) exits with
+status 2 and one line on stderr naming the flag or key and its allowed range, before anything is
+computed or written; a failure at run time exits 1 with one line saying what failed and what to
+change. Ctrl-C exits 130 and SIGTERM 143, each with one line and no partial output (a sweep
+keeps its finished points). Output folders follow ``regolith_ref.output``.
 """
 
 import argparse
+import contextlib
 import json
 import math
-import pathlib
+import signal
 import sys
+import threading
 
 import numpy as np
 
+from regolith_ref import __version__
 from regolith_ref.body import MU_E_MAX, MU_E_MIN, Body
+from regolith_ref.scene import OMEGA_MAX
 
 
 class UsageError(Exception):
     """A bad command line: reported in one line, exit status 2."""
+
+
+class RunError(Exception):
+    """A failure at run time: one line saying what failed and what to change, exit status 1."""
+
+
+class Terminated(BaseException):
+    """SIGTERM, raised in the main thread (like KeyboardInterrupt) so that clean-up runs."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -35,6 +51,7 @@ def _number(flag, text, allowed, check):
 
 def _parser():
     parser = _Parser(prog="regolith", description="Regolith flow on a rotating, gravitating ellipse.")
+    parser.add_argument("--version", action="version", version=f"regolith {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
     analyze = commands.add_parser("analyze", help="closed-form body analysis of §3 of the paper")
     analyze.add_argument("--mu-e", required=True, help="body shape μ_E (γ = tanh μ_E)")
@@ -47,15 +64,15 @@ def _parser():
     run.add_argument("scene", help="scene TOML file")
     run.add_argument("--out", required=True, help="output folder")
     run.add_argument("--json", action="store_true", help="also print the summary as JSON")
-    run.add_argument("--force", action="store_true", help="overwrite an existing output folder")
+    run.add_argument("--force", action="store_true", help="replace an output folder this program wrote")
     equi = commands.add_parser("equipotential", help="the equal-area equipotential deposit (4.4) of a scene")
     equi.add_argument("scene", help="scene TOML file")
     equi.add_argument("--out", required=True, help="output folder")
-    equi.add_argument("--force", action="store_true", help="overwrite an existing output folder")
+    equi.add_argument("--force", action="store_true", help="replace an output folder this program wrote")
     sweep = commands.add_parser("sweep", help="run a grid of scenes; write sweep.csv, sweep.json and plots")
     sweep.add_argument("sweep", help="sweep TOML file (format: README, regolith_ref.sweep)")
     sweep.add_argument("--out", required=True, help="output folder; re-running into it resumes the sweep")
-    sweep.add_argument("--force", action="store_true", help="delete the output folder and rerun every point")
+    sweep.add_argument("--force", action="store_true", help="rerun every point, replacing the sweep folder this program wrote")
     where = sweep.add_mutually_exclusive_group()
     where.add_argument("--workers", help="local process pool size, an integer >= 1 (default: the CPU count)")
     where.add_argument("--scheduler", help="address of a Dask distributed scheduler to run on instead")
@@ -68,7 +85,8 @@ def analyze(args):
                    lambda v: MU_E_MIN <= v <= MU_E_MAX)
     delta = None if args.delta_deg is None else _number(
         "--delta-deg", args.delta_deg, "a number of degrees in [0, 90)", lambda v: 0.0 <= v < 90.0)
-    omega = None if args.omega is None else _number("--omega", args.omega, "a finite number", lambda v: True)
+    omega = None if args.omega is None else _number(
+        "--omega", args.omega, f"a number in [{-OMEGA_MAX:g}, {OMEGA_MAX:g}]", lambda v: abs(v) <= OMEGA_MAX)
     if args.nu is not None and omega is None:
         raise UsageError("--nu needs --omega (the fields at ν depend on the rotation rate)")
     nu = None if args.nu is None else _number("--nu", args.nu, "a finite number of radians", lambda v: True)
@@ -117,19 +135,37 @@ def _table(out):
     return "\n".join(rows)
 
 
-def _scene_and_folder(args):
+def _scene_and_folder(args, command):
+    """The validated scene and output folder, both checked before anything is computed."""
+    from regolith_ref.output import OutputError, check
     from regolith_ref.scene import Scene, SceneError
 
     try:
         scene = Scene.from_toml(args.scene)
-    except SceneError as error:
+        folder, _ = check(args.out, command, force=args.force, inputs=[args.scene])
+    except (SceneError, OutputError) as error:
         raise UsageError(str(error)) from None
-    out = pathlib.Path(args.out)
-    if out.exists() and not args.force:
-        raise UsageError(f"--out {str(out)!r} exists; pass --force to overwrite it")
-    if out.exists() and not out.is_dir():
-        raise UsageError(f"--out {str(out)!r} is not a folder")
-    return scene, out
+    return scene, folder
+
+
+def _write_output(args, command, folder, compute, fill):
+    """``fill(staging, compute())``, returning what ``compute`` returned: the staging folder is
+    made before computing (so that an unwritable place fails at once) and replaces ``folder``
+    only when complete."""
+    from regolith_ref.output import OutputError, Staging
+
+    try:
+        staging = Staging(folder, command, args.argv)
+    except OutputError as error:
+        raise UsageError(str(error)) from None
+    try:
+        value = compute()
+        fill(staging.path, value)
+    except BaseException:
+        staging.discard()
+        raise
+    staging.commit()
+    return value
 
 
 def _progress_bar():
@@ -150,19 +186,25 @@ def _progress_bar():
 def run(args):
     from regolith_ref.plots import deposit_figure
     from regolith_ref.plots_mixture import mixture_figure
-    from regolith_ref.result import save, write_folder
+    from regolith_ref.result import save
     from regolith_ref.solver import solve
 
-    scene, out = _scene_and_folder(args)
-    result = solve(scene, progress=_progress_bar())
+    scene, folder = _scene_and_folder(args, "run")
 
-    def fill(folder):
-        save(result, folder)
-        deposit_figure(result, folder / "deposit.png")
+    def compute():
+        try:
+            return solve(scene, progress=_progress_bar())
+        except FloatingPointError as error:  # the solver's step-collapse guard
+            raise RunError(f"the run failed: {error}: change the scene (see the scene keys' ranges in "
+                           f"the README; a milder body.mu_e, rotation.omega or initial layer)") from None
+
+    def fill(path, result):
+        save(result, path)
+        deposit_figure(result, path / "deposit.png")
         if result.phi is not None:
-            mixture_figure(result, folder / "mixture.png")
+            mixture_figure(result, path / "mixture.png")
 
-    write_folder(out, fill)
+    result = _write_output(args, "run", folder, compute, fill)
     if args.json:
         print(json.dumps(result.summary, allow_nan=False))
     return 0
@@ -170,24 +212,23 @@ def run(args):
 
 def run_equipotential(args):
     from regolith_ref.equipotential import equipotential
-    from regolith_ref.result import write_folder
 
-    scene, out = _scene_and_folder(args)
-    try:
-        deposit = equipotential(scene)
-    except ValueError as error:
-        raise UsageError(str(error)) from None
+    scene, folder = _scene_and_folder(args, "equipotential")
 
-    def fill(folder):
-        np.savez(folder / "equipotential.npz", nu=deposit.nu, H=deposit.H, h=deposit.h)
+    def compute():
+        try:
+            return equipotential(scene)
+        except ValueError as error:
+            raise UsageError(str(error)) from None
 
-    write_folder(out, fill)
+    def fill(path, deposit):
+        np.savez(path / "equipotential.npz", nu=deposit.nu, H=deposit.H, h=deposit.h)
+
+    _write_output(args, "equipotential", folder, compute, fill)
     return 0
 
 
 def run_sweep(args):
-    import concurrent.futures
-    import multiprocessing
     import os
 
     from regolith_ref.sweep import Sweep, SweepError, check_folder, run_sweep as sweep_points
@@ -202,25 +243,66 @@ def run_sweep(args):
         if args.workers is not None:
             workers = _number("--workers", args.workers, "an integer >= 1", lambda v: v >= 1 and v == int(v))
         workers = int(workers)
-        # spawn: a forked child would inherit the parent's threads and locks (a Dask client's, say)
-        executor = concurrent.futures.ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"))
-        closing = executor
+        executor = _process_pool(workers)
+        close, stop = executor.shutdown, lambda: _stop_pool(executor)
     else:
         client = _dask_client(args.scheduler)
         workers = max(1, sum(client.nthreads().values()))
-        executor, closing = client.get_executor(), client
+        executor, close, stop = client.get_executor(), client.close, client.close
     try:
-        with closing:
-            outcome = sweep_points(sweep, args.out, executor, workers=workers, force=args.force,
-                                   progress=_progress_bar())
-    except KeyboardInterrupt:
-        print("\nregolith: interrupted; finished points are kept: run the same command to resume", file=sys.stderr)
-        return 130
+        outcome = sweep_points(sweep, args.out, executor, workers=workers, force=args.force,
+                               progress=_progress_bar(), argv=args.argv)
+    except BaseException as error:
+        stop()
+        return _sweep_stopped(error, args.force)
+    close()
     if outcome.failed:
         print(f"regolith: {outcome.failed} of {len(outcome.rows)} sweep points failed: see the error column of "
               f"{os.path.join(args.out, 'sweep.csv')}", file=sys.stderr)
         return 1
     return 0
+
+
+def _sweep_stopped(error, force):
+    """The exit status of a sweep stopped by ``error`` (re-raised unless a refusal or a signal)."""
+    from regolith_ref.sweep import SweepError
+
+    resume = "run the same command" + (" without --force" if force else "") + " to resume"
+    if isinstance(error, SweepError):
+        raise UsageError(str(error)) from None
+    if isinstance(error, KeyboardInterrupt):
+        print(f"\nregolith: interrupted; finished points are kept: {resume}", file=sys.stderr)
+        return 130
+    if isinstance(error, Terminated):
+        print(f"regolith: terminated; finished points are kept: {resume}", file=sys.stderr)
+        return 143
+    raise error
+
+
+def _process_pool(workers):
+    import concurrent.futures
+    import multiprocessing
+
+    # spawn: a forked child would inherit the parent's threads and locks (a Dask client's, say)
+    return concurrent.futures.ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
+                                                  initializer=_worker_ignores_ctrl_c)
+
+
+def _worker_ignores_ctrl_c():
+    """Ctrl-C reaches the whole process group: only the parent handles it (and stops the workers),
+    so that no worker prints a traceback."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _stop_pool(executor):
+    """Shut the pool down without waiting for running chunks: terminate its workers (after an
+    interrupt they would otherwise run on, or be orphaned, with the resource tracker)."""
+    processes = list((executor._processes or {}).values())  # no public way before Python 3.14
+    executor.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        process.terminate()
+    for process in processes:
+        process.join()
 
 
 def _dask_client(address):
@@ -234,24 +316,61 @@ def _dask_client(address):
         raise UsageError(f"--scheduler {address!r}: cannot connect ({error})") from None
 
 
-def main(argv=None):
-    try:
-        args = _parser().parse_args(argv)
-        if args.command == "run":
-            return run(args)
-        if args.command == "equipotential":
-            return run_equipotential(args)
-        if args.command == "sweep":
-            return run_sweep(args)
-        out = analyze(args)
-    except UsageError as error:
-        print(f"regolith: error: {error}", file=sys.stderr)
-        return 2
-    if args.json:
-        print(json.dumps(out, allow_nan=False))
-    else:
-        print(_table(out))
+def _dispatch(argv):
+    args = _parser().parse_args(argv)
+    args.argv = list(argv)
+    if args.command == "run":
+        return run(args)
+    if args.command == "equipotential":
+        return run_equipotential(args)
+    if args.command == "sweep":
+        return run_sweep(args)
+    out = analyze(args)
+    print(json.dumps(out, allow_nan=False) if args.json else _table(out))
     return 0
+
+
+def _raise_on_signal(signum, frame):
+    signal.signal(signum, signal.SIG_DFL)  # a second Ctrl-C or SIGTERM ends the process at once
+    raise KeyboardInterrupt if signum == signal.SIGINT else Terminated
+
+
+@contextlib.contextmanager
+def _signals_raise():
+    """Within: SIGINT raises KeyboardInterrupt and SIGTERM Terminated, once each (main thread only)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = {signum: signal.signal(signum, _raise_on_signal) for signum in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
+
+
+def main(argv=None):
+    """The command line ``argv`` (default ``sys.argv[1:]``); returns the exit status."""
+    argv = sys.argv[1:] if argv is None else argv
+    with _signals_raise():
+        try:
+            return _dispatch(argv)
+        except UsageError as error:
+            print(f"regolith: error: {error}", file=sys.stderr)
+            return 2
+        except RunError as error:
+            print(f"regolith: error: {error}", file=sys.stderr)
+            return 1
+        except KeyboardInterrupt:
+            print("\nregolith: interrupted; nothing was written", file=sys.stderr)
+            return 130
+        except Terminated:
+            print("regolith: terminated; nothing was written", file=sys.stderr)
+            return 143
+        except OSError as error:
+            print(f"regolith: error: {error.strerror or error}: {error.filename or ''} (check the disk space "
+                  f"and permissions of --out)", file=sys.stderr)
+            return 1
 
 
 if __name__ == "__main__":

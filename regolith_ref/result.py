@@ -4,7 +4,6 @@ from dataclasses import dataclass, field
 import json
 import os
 import pathlib
-import shutil
 import tempfile
 
 import numpy as np
@@ -36,9 +35,20 @@ class Result:
                 "q2": self.q2, **self.shed, **({"phi": self.phi} if self.phi is not None else {})}
 
 
+def _umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+# mkstemp makes 0600 files: outputs get the modes of any file the user writes (0644 by default).
+UMASK = _umask()
+
+
 def _atomic_write(path, write):
     path = pathlib.Path(path)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.fchmod(fd, 0o666 & ~UMASK)
     os.close(fd)
     try:
         write(tmp)
@@ -62,18 +72,3 @@ def save(result, directory):
     _atomic_write(directory / "result.npz", npz)
     _atomic_write(directory / "summary.json", summary)
 
-
-def write_folder(directory, fill):
-    """All-or-nothing output: ``fill(tmp)`` writes into a fresh sibling folder, which then
-    replaces ``directory`` (the caller has checked that overwriting is allowed)."""
-    directory = pathlib.Path(directory)
-    directory.parent.mkdir(parents=True, exist_ok=True)
-    tmp = pathlib.Path(tempfile.mkdtemp(dir=directory.parent, prefix=f".{directory.name}."))
-    try:
-        fill(tmp)
-        if directory.exists():
-            shutil.rmtree(directory)
-        os.replace(tmp, directory)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise

@@ -26,8 +26,11 @@ The output folder ``DIR``:
   the others.
 
 Re-running into a folder that holds the same sweep resumes it: points already finished are
-skipped, failed ones are retried. A folder that holds anything else is refused (``SweepError``)
-unless ``force``, which deletes it and runs every point afresh.
+skipped, failed ones are retried. A folder that holds a different sweep is refused
+(``SweepError``) unless ``force``: then every point runs afresh in a hidden sibling folder that
+replaces ``DIR`` when the sweep ends (or is interrupted: the finished points are kept, to be
+resumed). ``regolith_ref.output`` sets which folders are refused even with ``force`` (the
+current folder, the home folder, a folder of someone else's files, ...).
 
 Points sharing ``cells`` and numerics go through ``solve``'s batch axis in chunks of at most
 ``BATCH`` scenes, and of at most half a worker's share of the group, so that even a small group
@@ -36,16 +39,16 @@ process pool, or a Dask cluster through ``distributed.Client.get_executor()``.
 """
 
 from concurrent.futures import as_completed
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 import csv
 import io
 import itertools
 import json
 import math
 import pathlib
-import shutil
 import tomllib
 
+from regolith_ref import output
 from regolith_ref.result import SUMMARY_KEYS, _atomic_write
 from regolith_ref.scene import Scene, SceneError
 from regolith_ref.solver import solve
@@ -71,17 +74,20 @@ class Point:
 
 @dataclass(frozen=True)
 class Sweep:
-    """The validated grid: swept keys, points in grid order, summary keys to plot."""
+    """The validated grid: swept keys, points in grid order, summary keys to plot, and the
+    files it was read from (which an output folder must not hold)."""
 
     keys: tuple
     points: tuple
     plot: tuple
+    sources: tuple = field(default=(), compare=False)
 
     @classmethod
     def from_toml(cls, path):
         path = pathlib.Path(path)
         mapping = _read_toml(path, "sweep file")
-        return cls.from_dict(mapping, path.parent)
+        sweep = cls.from_dict(mapping, path.parent)
+        return cls(sweep.keys, sweep.points, sweep.plot, (path, *sweep.sources))
 
     @classmethod
     def from_dict(cls, mapping, root):
@@ -90,6 +96,7 @@ class Sweep:
         if unknown:
             raise SweepError(f"unknown key {sorted(unknown)[0]!r}: allowed keys are {', '.join(_FILE_KEYS)}")
         base = _base(mapping.get("base"), pathlib.Path(root))
+        sources = (pathlib.Path(root) / mapping["base"],) if isinstance(mapping.get("base"), str) else ()
         axes = _axes(mapping.get("sweep"))
         plot = mapping.get("plot", [])
         if not isinstance(plot, list) or not all(isinstance(k, str) for k in plot):
@@ -102,7 +109,7 @@ class Sweep:
         width = max(4, len(str(len(combos) - 1)))
         points = tuple(Point(f"{i:0{width}d}", dict(zip(keys, combo)), _point_scene(base, keys, combo))
                        for i, combo in enumerate(combos))
-        return cls(keys=keys, points=points, plot=tuple(plot))
+        return cls(keys=keys, points=points, plot=tuple(plot), sources=sources)
 
     def grid(self):
         """What ``grid.json`` holds (JSON types: a folder holds the same sweep iff it is equal)."""
@@ -119,6 +126,8 @@ def _read_toml(path, what):
         raise SweepError(f"{what} {str(path)!r} cannot be read: {error.strerror}") from None
     except tomllib.TOMLDecodeError as error:
         raise SweepError(f"{what} {str(path)!r} is not valid TOML: {error}") from None
+    except UnicodeDecodeError:
+        raise SweepError(f"{what} {str(path)!r} is not UTF-8 text (TOML files are UTF-8)") from None
 
 
 def _base(base, root):
@@ -170,20 +179,21 @@ def _point_scene(base, keys, combo):
 
 
 def check_folder(sweep, out, force=False):
-    """Refuse ``out`` unless it is absent, empty, holds this sweep, or ``force`` is set."""
-    out = pathlib.Path(out)
-    if not out.exists() or force and out.is_dir():
-        return
-    if not out.is_dir():
-        raise SweepError(f"--out {str(out)!r} is not a folder")
-    if not any(out.iterdir()):
-        return
+    """``(folder, replace)``: the resolved ``out`` and whether the sweep replaces what it holds;
+    ``SweepError`` unless ``out`` is absent, empty, holds this sweep (to resume), or ``force``
+    is set and it is a folder this program wrote (``output.check``)."""
     try:
-        held = json.loads((out / "grid.json").read_text())
-    except (OSError, ValueError):
-        raise SweepError(f"--out {str(out)!r} exists and holds no sweep; pass --force to replace it") from None
-    if held != sweep.grid():
-        raise SweepError(f"--out {str(out)!r} holds a different sweep; pass --force to replace it")
+        folder, held = output.check(out, "sweep", force=force, inputs=sweep.sources)
+    except output.OutputError as error:
+        raise SweepError(str(error)) from None
+    if held and not force:
+        try:
+            grid = json.loads((folder / "grid.json").read_text())
+        except (OSError, ValueError):
+            raise SweepError(f"--out {str(out)!r} exists and holds no sweep; pass --force to replace it") from None
+        if grid != sweep.grid():
+            raise SweepError(f"--out {str(out)!r} holds a different sweep; pass --force to replace it")
+    return folder, held and force
 
 
 @dataclass(frozen=True)
@@ -193,15 +203,31 @@ class Outcome:
     failed: int
 
 
-def run_sweep(sweep, out, executor, workers=1, force=False, progress=None):
+def run_sweep(sweep, out, executor, workers=1, force=False, progress=None, argv=()):
     """Run the points of ``sweep`` not yet finished in ``out`` on ``executor``; write the tables
     and plots. ``workers`` (how many chunks the executor runs at once) sets the chunk size;
-    ``progress(fraction)`` is called as points finish."""
-    out = pathlib.Path(out)
-    check_folder(sweep, out, force)
-    if force and out.exists():
-        shutil.rmtree(out)
-    (out / "points").mkdir(parents=True, exist_ok=True)
+    ``progress(fraction)`` is called as points finish; ``argv`` is recorded in the folder's marker."""
+    folder, replace = check_folder(sweep, out, force)
+    try:
+        staging = output.Staging(folder, "sweep", argv) if replace else output.in_place(folder, "sweep", argv)
+    except output.OutputError as error:
+        raise SweepError(str(error)) from None
+    if not replace:
+        return _run_into(sweep, folder, executor, workers, progress)
+    try:
+        outcome = _run_into(sweep, staging.path, executor, workers, progress)
+    except Exception:
+        staging.discard()
+        raise
+    except BaseException:  # interrupted: the points finished so far replace the old sweep, to resume
+        staging.commit()
+        raise
+    staging.commit()
+    return outcome
+
+
+def _run_into(sweep, out, executor, workers, progress):
+    (out / "points").mkdir(exist_ok=True)
     _write_json(out / "grid.json", sweep.grid())
     pending = [p for p in sweep.points if not _finished(out, p)]
     done = len(sweep.points) - len(pending)
@@ -211,22 +237,31 @@ def run_sweep(sweep, out, executor, workers=1, force=False, progress=None):
     try:
         for future in as_completed(futures):
             chunk = futures[future]
-            try:
-                outcomes = future.result()
-            except Exception as error:  # the executor lost the chunk (a worker died, ...)
-                outcomes = [_failure(error)] * len(chunk)
-            for point, outcome in zip(chunk, outcomes):
-                _write_json(out / "points" / f"{point.id}.json", {"point": point.id, "values": point.values, **outcome})
+            _record(out, chunk, future)
+            del futures[future]
             done += len(chunk)
             if progress is not None:
                 progress(done / len(sweep.points))
     except BaseException:
         for future in futures:
             future.cancel()
+        for future, chunk in futures.items():  # chunks that finished while the loop was interrupted
+            if future.done() and not future.cancelled():
+                _record(out, chunk, future)
         raise
     rows = [_row(p, json.loads((out / "points" / f"{p.id}.json").read_text())) for p in sweep.points]
     _write_tables(sweep, out, rows)
     return Outcome(rows=rows, ran=len(pending), failed=sum(row["error"] is not None for row in rows))
+
+
+def _record(out, chunk, future):
+    """Write each point of a finished chunk to ``points/<id>.json``."""
+    try:
+        outcomes = future.result()
+    except Exception as error:  # the executor lost the chunk (a worker died, ...)
+        outcomes = [_failure(error)] * len(chunk)
+    for point, outcome in zip(chunk, outcomes):
+        _write_json(out / "points" / f"{point.id}.json", {"point": point.id, "values": point.values, **outcome})
 
 
 def _finished(out, point):

@@ -40,7 +40,7 @@ def test_run_writes_result_summary_and_plot(scene_file, tmp_path, capsys):
     assert main(["run", str(scene_file), "--out", str(out), "--json"]) == 0
     summary = json.loads(capsys.readouterr().out)
     assert set(SUMMARY_KEYS) <= set(summary)
-    assert sorted(p.name for p in out.iterdir()) == ["deposit.png", "result.npz", "summary.json"]
+    assert sorted(p.name for p in out.iterdir()) == [".regolith-output", "deposit.png", "result.npz", "summary.json"]
     assert json.loads((out / "summary.json").read_text()) == summary
     with np.load(out / "result.npz") as data:
         assert {"nu", "t", "H", "h", "u"} <= set(data.files)
@@ -48,15 +48,16 @@ def test_run_writes_result_summary_and_plot(scene_file, tmp_path, capsys):
     assert abs(summary["mass_final"] + summary["mass_shed"] - summary["mass_initial"]) <= 1e-12
 
 
-def test_existing_folder_needs_force(scene_file, tmp_path, capsys):
+def test_existing_output_needs_force_and_is_then_replaced(scene_file, tmp_path, capsys):
     out = tmp_path / "out"
-    out.mkdir()
-    (out / "keep.txt").write_text("mine")
+    assert main(["run", str(scene_file), "--out", str(out)]) == 0
+    before = (out / "summary.json").stat().st_mtime_ns
     assert main(["run", str(scene_file), "--out", str(out)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "--force" in err[0] and (out / "keep.txt").exists()
+    assert len(err) == 1 and "--force" in err[0] and (out / "summary.json").stat().st_mtime_ns == before
     assert main(["run", str(scene_file), "--out", str(out), "--force"]) == 0
-    assert not (out / "keep.txt").exists() and (out / "result.npz").exists()
+    assert (out / "summary.json").stat().st_mtime_ns != before
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []  # no staging folder left
 
 
 @pytest.mark.parametrize("edit,flag", [("mu_e = 0.4", "body.mu_e"), ("cells = 64", "numerics.cells"),
