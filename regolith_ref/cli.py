@@ -183,9 +183,12 @@ def _progress_bar():
     return show
 
 
+def _end_bar():
+    """What ends a progress bar's line before a message (the bar is drawn only on a terminal)."""
+    return "\n" if sys.stderr.isatty() else ""
+
+
 def run(args):
-    from regolith_ref.plots import deposit_figure
-    from regolith_ref.plots_mixture import mixture_figure
     from regolith_ref.result import save
     from regolith_ref.solver import solve
 
@@ -199,6 +202,10 @@ def run(args):
                            f"the README; a milder body.mu_e, rotation.omega or initial layer)") from None
 
     def fill(path, result):
+        # matplotlib only now: a refused command has not even touched its cache in the home folder
+        from regolith_ref.plots import deposit_figure
+        from regolith_ref.plots_mixture import mixture_figure
+
         save(result, path)
         deposit_figure(result, path / "deposit.png")
         if result.phi is not None:
@@ -271,7 +278,7 @@ def _sweep_stopped(error, force):
     if isinstance(error, SweepError):
         raise UsageError(str(error)) from None
     if isinstance(error, KeyboardInterrupt):
-        print(f"\nregolith: interrupted; finished points are kept: {resume}", file=sys.stderr)
+        print(f"{_end_bar()}regolith: interrupted; finished points are kept: {resume}", file=sys.stderr)
         return 130
     if isinstance(error, Terminated):
         print(f"regolith: terminated; finished points are kept: {resume}", file=sys.stderr)
@@ -362,7 +369,7 @@ def main(argv=None):
             print(f"regolith: error: {error}", file=sys.stderr)
             return 1
         except KeyboardInterrupt:
-            print("\nregolith: interrupted; nothing was written", file=sys.stderr)
+            print(f"{_end_bar()}regolith: interrupted; nothing was written", file=sys.stderr)
             return 130
         except Terminated:
             print("regolith: terminated; nothing was written", file=sys.stderr)
