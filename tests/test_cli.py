@@ -4,6 +4,7 @@ import json
 import math
 import subprocess
 import sys
+import warnings
 
 import pytest
 
@@ -75,3 +76,29 @@ def test_console_script_reports_bad_input_without_traceback():
                             capture_output=True, text=True)
     assert result.returncode == 2 and result.stdout == ""
     assert "Traceback" not in result.stderr and "[1e-06, 50]" in result.stderr
+
+
+@pytest.mark.parametrize("argv", [["--mu-e", "0.4", "--omega", "1e155", "--nu", "1"],
+                                  ["--mu-e", "50", "--omega", "1e150", "--nu", "0", "--json"]])
+def test_a_rotation_rate_that_would_overflow_is_refused_with_its_range(capsys, argv):
+    assert main(["analyze", *argv]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err.strip().splitlines() == [
+        f"regolith: error: --omega must be a number in [-1e+06, 1e+06] (got {argv[3]!r})"]
+
+
+@pytest.mark.parametrize("mu_e", ["1e-6", "0.4", "50"])
+@pytest.mark.parametrize("omega", ["-1e6", "1e6"])
+def test_the_extremes_of_the_accepted_range_give_finite_json_without_warnings(capsys, mu_e, omega):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for nu in ("0", "1", "3"):
+            out = _json(capsys, "--mu-e", mu_e, "--delta-deg", "89", f"--omega={omega}", "--nu", nu)
+            assert all(math.isfinite(v) for v in out.values() if isinstance(v, float))
+
+
+def test_version_names_the_package_version():
+    from regolith_ref import __version__
+
+    result = subprocess.run([sys.executable, "-m", "regolith_ref.cli", "--version"], capture_output=True, text=True)
+    assert result.returncode == 0 and result.stdout == f"regolith {__version__}\n" and result.stderr == ""

@@ -1,13 +1,22 @@
 """`regolith run` and `regolith equipotential`: outputs, summary keys, refusal to overwrite,
-bad scenes (exit 2, one line, nothing written)."""
+bad scenes (exit 2, one line, nothing written), runtime failures (exit 1, one line), Ctrl-C
+(exit 130) and SIGTERM (exit 143) without a partial output."""
 
 import json
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import time
 
 import numpy as np
 import pytest
 
 from regolith_ref.cli import main
 from regolith_ref.result import SUMMARY_KEYS
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 SCENE = """
 [body]
@@ -82,3 +91,67 @@ def test_equipotential_refuses_above_the_shedding_rate(scene_file, tmp_path, cap
     scene_file.write_text(SCENE.replace("omega = 0.34", "omega = 1.2"))
     assert main(["equipotential", str(scene_file), "--out", str(tmp_path / "eq")]) == 2
     assert "omega_sh" in capsys.readouterr().err
+
+
+def _one_line(capsys, status, argv, named):
+    assert main(argv) == status
+    captured = capsys.readouterr()
+    err = captured.err.strip().splitlines()
+    assert captured.out == "" and len(err) == 1 and named in err[0] and "Traceback" not in captured.err
+
+
+@pytest.mark.parametrize("edit,named", [
+    (("omega = 0.34", "omega = 1e200"), "rotation.omega"),
+    (("H = 1.0", "H = 1e300"), "initial.H"),
+    (("H = 1.0", "H = 1e-300"), "initial.H"),
+])
+def test_scene_values_that_overflow_are_refused_with_exit_2(tmp_path, capsys, edit, named):
+    path = tmp_path / "bad.toml"
+    path.write_text(SCENE.replace(*edit))
+    _one_line(capsys, 2, ["run", str(path), "--out", str(tmp_path / "out")], named)
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_non_utf8_scene_file_is_refused_with_exit_2(tmp_path, capsys):
+    path = tmp_path / "latin1.toml"
+    path.write_bytes(SCENE.replace("[body]", "# Körper\n[body]").encode("latin-1"))
+    _one_line(capsys, 2, ["run", str(path), "--out", str(tmp_path / "out")], "UTF-8")
+    _one_line(capsys, 2, ["equipotential", str(path), "--out", str(tmp_path / "out")], "UTF-8")
+
+
+def test_a_run_the_solver_cannot_follow_exits_1_saying_what_to_change(tmp_path, capsys):
+    """μ_E = 1e-6 at ω = 0: the step-size guard stops it (FloatingPointError) at t ≈ 1e-14."""
+    path = tmp_path / "needle.toml"
+    path.write_text(SCENE.replace("mu_e = 0.4", "mu_e = 1e-6").replace("omega = 0.34", "omega = 0.0"))
+    _one_line(capsys, 1, ["run", str(path), "--out", str(tmp_path / "out")], "change the scene")
+    assert list(tmp_path.iterdir()) == [path]
+
+
+def _start(tmp_path, *argv):
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    return subprocess.Popen([sys.executable, "-m", "regolith_ref.cli", *argv], cwd=tmp_path, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def _wait_for(condition, process, timeout=30.0):
+    deadline = time.monotonic() + timeout
+    while not condition():
+        assert process.poll() is None, process.communicate()
+        assert time.monotonic() < deadline, "timed out"
+        time.sleep(0.02)
+
+
+# Frictionless and long: still flowing when the signal arrives.
+ENDLESS = SCENE.replace("delta_deg = 10.0", "delta_deg = 0.0").replace("t_end = 5.0", "t_end = 1e6")
+
+
+@pytest.mark.parametrize("signum,status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_a_signal_during_a_run_exits_with_one_line_and_leaves_nothing(tmp_path, signum, status):
+    (tmp_path / "scene.toml").write_text(ENDLESS)
+    process = _start(tmp_path, "run", "scene.toml", "--out", "out")
+    _wait_for(lambda: any(p.name.startswith(".out.") for p in tmp_path.iterdir()), process)  # solving now
+    process.send_signal(signum)
+    stdout, stderr = process.communicate(timeout=30)
+    assert process.returncode == status and stdout == ""
+    assert len(stderr.strip().splitlines()) == 1 and "nothing was written" in stderr
+    assert [p.name for p in tmp_path.iterdir()] == ["scene.toml"]  # no output, no hidden staging folder

@@ -1,10 +1,17 @@
 """`regolith sweep`: the table equals each point solved alone, the local pool and a Dask
 cluster give the same bytes, resume after an interruption, failing points, bad sweep files
-(exit 2, one line, nothing written), and refusal of a folder holding a different sweep."""
+(exit 2, one line, nothing written), refusal of a folder holding a different sweep, and
+signals (the workers stop, the finished points stay)."""
 
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Executor, Future, ThreadPoolExecutor
 import csv
 import json
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import time
 import tomllib
 
 import pytest
@@ -14,6 +21,8 @@ from regolith_ref import sweep as sweep_module
 from regolith_ref.cli import main
 from regolith_ref.result import SUMMARY_KEYS
 from regolith_ref.sweep import Sweep, run_sweep
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 # Six points in two `cells` groups (so two batches), across ω_sh = 1.06 so that some shed.
 SWEEP = """
@@ -192,3 +201,87 @@ def test_keys_joined_by_equals_share_their_values(tmp_path, capsys):
     assert main(["sweep", str(path), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "regolith.phi_deg" in err[0]
+
+
+class _Synchronous(Executor):
+    """Runs each chunk as it is submitted: every chunk has finished before the loop looks at one."""
+
+    def submit(self, fn, *args):
+        future = Future()
+        future.set_result(fn(*args))
+        return future
+
+
+def test_an_interrupt_keeps_the_chunks_that_finished_while_the_parent_waited(sweep_file, tmp_path):
+    sweep, out = Sweep.from_toml(sweep_file), tmp_path / "out"
+    with pytest.raises(KeyboardInterrupt):
+        run_sweep(sweep, out, _Synchronous(), workers=6, progress=_interrupt_after(1))  # after the first chunk
+    assert len(list((out / "points").iterdir())) == 6 and not (out / "sweep.csv").exists()
+
+
+def test_an_interrupted_forced_rerun_replaces_the_old_sweep_with_the_finished_points(sweep_file, tmp_path):
+    sweep, out = Sweep.from_toml(sweep_file), tmp_path / "out"
+    with ThreadPoolExecutor(1) as pool:
+        run_sweep(sweep, out, pool, workers=6)
+    smaller = Sweep.from_toml(_rewrite(sweep_file, SWEEP.replace("[0.95, 1.1, 1.2]", "[0.95, 1.1]")))
+    with ThreadPoolExecutor(1) as pool, pytest.raises(KeyboardInterrupt):
+        run_sweep(smaller, out, pool, workers=6, force=True, progress=_interrupt_after(1))
+    assert json.loads((out / "grid.json").read_text()) == smaller.grid() and not (out / "sweep.csv").exists()
+    assert 1 <= len(list((out / "points").iterdir())) < 4
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+    with ThreadPoolExecutor(1) as pool:
+        assert run_sweep(smaller, out, pool, workers=6).failed == 0  # resumed without force
+    assert len(_table(out)) == 4
+
+
+def _rewrite(path, text):
+    path.write_text(text)
+    return path
+
+
+def test_a_non_utf8_sweep_file_is_refused_with_exit_2(tmp_path, capsys):
+    path = tmp_path / "latin1.toml"
+    path.write_bytes(("# Größe\n" + SWEEP).encode("latin-1"))
+    assert main(["sweep", str(path), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "UTF-8" in err[0] and not (tmp_path / "out").exists()
+
+
+# Two points that end at once and two that flow (δ = 0) far longer than the test waits.
+ENDLESS = SWEEP.replace('plot = ["shed_fraction", "H_max"]\n', "").replace(
+    '"rotation.omega" = [0.95, 1.1, 1.2]\n"numerics.cells" = [32, 48]',
+    '"numerics.t_end" = [0.5, 1e6, 0.6, 1e6]').replace("omega = 1.0", "omega = 0.34").replace(
+    "delta_deg = 10.0", "delta_deg = 0.0")
+
+
+def _alive(pid):
+    """Whether ``pid`` runs (a zombie, dead but not yet reaped by init, does not)."""
+    try:
+        with open(f"/proc/{pid}/stat") as stream:
+            return stream.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except FileNotFoundError:
+        return False
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self/task"), reason="reads child processes from /proc")
+@pytest.mark.parametrize("signum,status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_a_signal_to_the_sweep_stops_its_workers_and_keeps_the_finished_points(tmp_path, signum, status):
+    (tmp_path / "sweep.toml").write_text(ENDLESS)
+    process = subprocess.Popen([sys.executable, "-m", "regolith_ref.cli", "sweep", "sweep.toml", "--out", "out",
+                                "--workers", "2"], cwd=tmp_path, env={**os.environ, "PYTHONPATH": str(ROOT)},
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    points = tmp_path / "out" / "points"
+    deadline = time.monotonic() + 60
+    while not (points.is_dir() and len(list(points.glob("*.json"))) == 2):  # the two short points are in
+        assert process.poll() is None and time.monotonic() < deadline, process.communicate()
+        time.sleep(0.05)
+    children = [int(pid) for path in pathlib.Path(f"/proc/{process.pid}/task").glob("*/children")
+                for pid in path.read_text().split()]
+    process.send_signal(signum)
+    stdout, stderr = process.communicate(timeout=30)
+    assert process.returncode == status and len(stderr.strip().splitlines()) == 1 and "kept" in stderr
+    deadline = time.monotonic() + 5  # the resource tracker exits once it reads the end of its pipe
+    while any(_alive(pid) for pid in children) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert len(children) >= 2 and not [pid for pid in children if _alive(pid)]  # workers, resource tracker
+    assert sorted(p.name for p in points.iterdir()) == ["0000.json", "0002.json"]
