@@ -20,7 +20,7 @@ VARIABLES = ("momentum", "velocity", "equilibrium")
 # Far beyond the paper's ranges (|ω| ~ ω_sh ≈ 1, H ~ 1) yet far from overflow and underflow: at
 # |ω| = 1e6 on μ_E = 50 the effective gravity is ~1e33 (ω² cosh²μ_E); H = 1e±300 breaks the first step.
 OMEGA_MAX = 1e6
-H_MIN, H_MAX = 1e-6, 1e6
+H_MIN, H_MAX = 1e-12, 1e6  # reports/extremes.md studies H = 1e-8
 
 
 class SceneError(ValueError):

@@ -152,6 +152,6 @@ def test_a_signal_during_a_run_exits_with_one_line_and_leaves_nothing(tmp_path, 
     _wait_for(lambda: any(p.name.startswith(".out.") for p in tmp_path.iterdir()), process)  # solving now
     process.send_signal(signum)
     stdout, stderr = process.communicate(timeout=30)
-    assert process.returncode == status and stdout == ""
+    assert (process.returncode, stdout) == (status, ""), stderr
     assert len(stderr.strip().splitlines()) == 1 and "nothing was written" in stderr
     assert [p.name for p in tmp_path.iterdir()] == ["scene.toml"]  # no output, no hidden staging folder

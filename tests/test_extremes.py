@@ -288,7 +288,7 @@ REFUSALS = (  # (edit, key, allowed range as the message gives it)
     ("mu_e = 0.4", "mu_e = 0.0", "body.mu_e", "[1e-06, 50]"),
     ("mu_e = 0.4", "mu_e = 60.0", "body.mu_e", "[1e-06, 50]"),
     ("omega = 0.34", "omega = nan", "rotation.omega", "finite"),
-    ("H = 1.0", "H = 0.0", "initial.H", "(0, inf]"),
+    ("H = 1.0", "H = 0.0", "initial.H", "[1e-12, 1e+06]"),
     ("cells = 64", "cells = 4", "numerics.cells", "[8, 1048576]"),
     ("t_end = 1.0", "t_end = 0.0", "numerics.t_end", "(0, 1e+07]"),
     ("kind = \"uniform\"\nH = 1.0", "kind = \"dune\"\nwidth = 0.0", "initial.width", "(0, 3.14159]"),

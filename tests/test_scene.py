@@ -55,9 +55,9 @@ def test_shipped_scenes_load(path):
     ("output", "times", [5.0, 1.0], "output.times must be strictly increasing"),
     ("output", "times", [300.0], "output.times must be in [0, 200]"),
     ("rotation", "omega", 1e200, "rotation.omega must be in [-1e+06, 1e+06]"),
-    ("initial", "H", -1.0, "initial.H must be in [1e-06, 1e+06]"),
-    ("initial", "H", 1e300, "initial.H must be in [1e-06, 1e+06]"),
-    ("initial", "H", 1e-300, "initial.H must be in [1e-06, 1e+06]"),
+    ("initial", "H", -1.0, "initial.H must be in [1e-12, 1e+06]"),
+    ("initial", "H", 1e300, "initial.H must be in [1e-12, 1e+06]"),
+    ("initial", "H", 1e-300, "initial.H must be in [1e-12, 1e+06]"),
     ("initial", "kind", "cone", "initial.kind must be \"uniform\" or \"dune\""),
     ("initial", "width", 0.1, "initial.width does not apply to kind = 'uniform'"),
 ])

@@ -268,7 +268,8 @@ def test_regolith_run_writes_phi_species_summary_and_the_mixture_figure(tmp_path
     out = tmp_path / "out"
     assert main(["run", str(path), "--out", str(out), "--json"]) == 0
     summary = json.loads(capsys.readouterr().out)
-    assert sorted(p.name for p in out.iterdir()) == ["deposit.png", "mixture.png", "result.npz", "summary.json"]
+    assert sorted(p.name for p in out.iterdir()) == [".regolith-output", "deposit.png", "mixture.png", "result.npz",
+                                                     "summary.json"]
     assert summary["mass_shed_small"] > 0.0 and summary["mass_shed_big"] > 0.0
     with np.load(out / "result.npz") as data:
         assert data["phi"].shape == (3, 64) and data["shed_small"].size == data["shed_mass"].size
