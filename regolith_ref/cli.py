@@ -212,8 +212,13 @@ def run(args):
             mixture_figure(result, path / "mixture.png")
 
     result = _write_output(args, "run", folder, compute, fill)
+    summary = result.summary
+    if summary["stopped"] and not summary["admissible"]:
+        print(f"warning: the deposit at rest is not admissible: yield ratio {summary['yield_ratio_max']} (solver), "
+              f"{summary['yield_ratio_profile_max']} ((3.6) on the profile), above 1 where friction cannot hold it; "
+              "raise numerics.cells to resolve it", file=sys.stderr)
     if args.json:
-        print(json.dumps(result.summary, allow_nan=False))
+        print(json.dumps(summary, allow_nan=False))
     return 0
 
 

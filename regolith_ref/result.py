@@ -28,11 +28,12 @@ class Result:
     summary: dict
     shed: dict = field(default_factory=dict)
     phi: np.ndarray | None = None
+    history: dict = field(default_factory=dict)  # history_t, history_moving_fraction after every step
 
     def arrays(self):
         """What ``result.npz`` holds."""
         return {"nu": self.nu, "t": self.t, "H": self.H, "h": self.h, "u": self.u, "q1": self.q1,
-                "q2": self.q2, **self.shed, **({"phi": self.phi} if self.phi is not None else {})}
+                "q2": self.q2, **self.shed, **({"phi": self.phi} if self.phi is not None else {}), **self.history}
 
 
 def _umask():

@@ -21,7 +21,7 @@ import math
 
 import numpy as np
 
-from regolith_ref import mixture
+from regolith_ref import mixture, settling
 from regolith_ref._generated import balance
 from regolith_ref.admissibility import admissibility
 from regolith_ref.friction import clamp
@@ -94,6 +94,7 @@ class _Run:
         self.t_final = np.zeros(B)
         self.steps = np.zeros(B, int)
         self.rejected = np.zeros(B, int)
+        self.history = []  # (t, moving mass fraction) of every scene after every step: ``settling``
         rows = max(1, BLOCK_CELLS // self.grid.cells)
         self.blocks = [(slice(i, i + rows), grid_rows(self.grid, slice(i, i + rows))) for i in range(0, B, rows)] \
             if B > rows else [(slice(None), self.grid)]
@@ -117,6 +118,7 @@ class _Run:
     def run(self):
         tend = self._shed()
         self._record(tend)
+        self._remember()
         while self.active.any():
             self._stop(self.active & self._at_rest(tend))
             if not self.active.any():
@@ -124,6 +126,7 @@ class _Run:
             self._step(tend, self._step_size(tend))
             tend = self._shed()
             self._record(tend)
+            self._remember()
             if self.progress is not None:
                 ends = np.array([s.t_end for s in self.scenes])
                 self.progress(float(np.min(np.where(self.active, self.t / ends, 1.0))))
@@ -188,6 +191,11 @@ class _Run:
             return tend
         shed(self.q1, self.m, lost, tend.u, self.ledgers, self.t, self.grid.nu, self.grid.dnu, self.q3)
         return self._tendencies(self.q1, self.m, self.t, self.q3)
+
+    def _remember(self):
+        """Keep (t, moving mass fraction): when a run settles is a threshold on it (``settling``)."""
+        moving = np.sum(np.where(self.m != 0.0, self.q1, 0.0), axis=-1)
+        self.history.append((self.t.copy(), moving / np.maximum(np.sum(self.q1, axis=-1), 1e-300), self.active.copy()))
 
     def _target(self):
         return np.array([self.times[b][min(self.next_out[b], len(self.times[b]) - 1)]
@@ -286,6 +294,8 @@ class _Run:
             "stop_reason": "rest" if self.stopped[b] and self.t_final[b] < scene.t_end else "t_end",
             **_yield_summary(admissibility(scene, self.q1[b], self.m[b], float(self.q1_tol[b, 0]))),
         }
+        history = self._history(b)
+        summary |= settling.summary(*history)
         phi = None
         if scene.mixture is not None:
             q3 = np.stack([s[3] for s in self.snapshots[b]])
@@ -293,7 +303,16 @@ class _Run:
             summary |= mixture.summary(q1[-1], q3[-1], float(self.small_initial[b]), float(self.big_initial[b]),
                                        ledger, grid.dnu)
         return Result(scene=scene, nu=grid.nu.copy(), t=t, h=h, u=u, H=H, q1=q1,
-                      q2=balance.q2_from_momentum(m, q1, eps, omega), summary=summary, shed=ledger.arrays(), phi=phi)
+                      q2=balance.q2_from_momentum(m, q1, eps, omega), summary=summary, shed=ledger.arrays(), phi=phi,
+                      history=dict(zip(("history_t", "history_moving_fraction"), history)))
+
+    def _history(self, b):
+        """Scene b's (t, moving mass fraction) after every step it took (and at t = 0)."""
+        steps = [(t[b], moving[b]) for t, moving, active in self.history if active[b]]
+        if not steps or steps[-1][0] != self.t_final[b]:
+            steps.append((self.t_final[b], self.history[-1][1][b]))
+        t, moving = (np.array(x) for x in zip(*steps))
+        return t, moving
 
 
 def _yield_summary(check):

@@ -57,6 +57,31 @@ def test_run_writes_result_summary_and_plot(scene_file, tmp_path, capsys):
     assert abs(summary["mass_final"] + summary["mass_shed"] - summary["mass_initial"]) <= 1e-12
 
 
+def test_run_warns_when_a_deposit_at_rest_is_not_admissible(scene_file, tmp_path, capsys, monkeypatch):
+    """A deposit at rest that the yield criterion says cannot rest is written, and said so."""
+    from regolith_ref import solver
+
+    real = solver.solve
+
+    def inadmissible(*args, **kwargs):
+        result = real(*args, **kwargs)
+        result.summary.update(stopped=True, admissible=False, yield_ratio_max=1.0, yield_ratio_profile_max=2.5)
+        return result
+
+    monkeypatch.setattr(solver, "solve", inadmissible)
+    assert main(["run", str(scene_file), "--out", str(tmp_path / "out")]) == 0
+    err = capsys.readouterr().err
+    assert "not admissible" in err and "2.5" in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_deposit_at_rest_that_is_admissible_gets_no_warning(scene_file, tmp_path, capsys):
+    scene_file.write_text(SCENE.replace("t_end = 5.0", "t_end = 100.0").replace("cells = 64", "cells = 256"))
+    assert main(["run", str(scene_file), "--out", str(tmp_path / "out"), "--json"]) == 0
+    captured = capsys.readouterr()
+    summary = json.loads(captured.out)
+    assert summary["stopped"] and summary["admissible"] and "warning" not in captured.err
+
+
 def test_existing_output_needs_force_and_is_then_replaced(scene_file, tmp_path, capsys):
     out = tmp_path / "out"
     assert main(["run", str(scene_file), "--out", str(out)]) == 0
