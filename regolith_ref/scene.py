@@ -70,6 +70,8 @@ class Scene:
     mixture: Mixture | None = None
 
     def __post_init__(self):
+        if isinstance(self.cells, np.integer):  # a NumPy integer (np.int64(64), an array's element) is an int
+            object.__setattr__(self, "cells", int(self.cells))
         _validate(self)
         if self.phi_deg is None:
             object.__setattr__(self, "phi_deg", float(self.delta_deg))

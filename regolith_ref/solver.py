@@ -50,15 +50,53 @@ def solve(scene, source=None, initial_state=None, progress=None):
     ``progress(fraction)`` is called as the run advances.
     """
     single = isinstance(scene, Scene)
-    scenes = [scene] if single else list(scene)
+    scenes = [scene] if single else _batch(scene)
     if not scenes:
         return []
     numerics = {(s.limiter, s.theta, s.integrator, s.variables) for s in scenes}
     if len(numerics) != 1:
         raise ValueError("a batch must share numerics.limiter, theta, integrator and variables")
-    states = [initial_state] if single else (initial_state or [None] * len(scenes))
+    states = [_state(scene, initial_state, "initial_state")] if single else _batch_states(scenes, initial_state)
+    if source is not None and not callable(source):
+        raise TypeError(f"source must be a function (nu, t) -> (s1, s2) (got {type(source).__name__})")
     results = _Run(scenes, source, states, progress).run()
     return results[0] if single else results
+
+
+def _batch(scenes):
+    """The scenes of ``solve``'s first argument, when it is not one Scene: a list or tuple of Scenes."""
+    if not isinstance(scenes, (list, tuple)) or not all(isinstance(s, Scene) for s in scenes):
+        got = type(scenes).__name__ if not isinstance(scenes, (list, tuple)) else \
+            f"a {type(scenes).__name__} holding a {next(type(s).__name__ for s in scenes if not isinstance(s, Scene))}"
+        raise TypeError(f"solve takes a Scene or a list of Scenes (got {got}); read a scene file with "
+                        "Scene.from_toml(path), a mapping of its tables with Scene.from_dict(mapping)")
+    return list(scenes)
+
+
+def _state(scene, state, name):
+    """One scene's initial state: None, (h, u), or (h, u, phi) for a mixture scene."""
+    if state is None:
+        return None
+    parts = 3 if scene.mixture is not None else 2
+    shape = "(h, u) or (h, u, phi)" if parts == 3 else "(h, u)"
+    if not isinstance(state, (tuple, list)) or len(state) not in (2, parts):
+        got = f"a {type(state).__name__} of {len(state)} items" if isinstance(state, (tuple, list)) else \
+            f"a {type(state).__name__}"
+        extra = "" if parts == 3 or not isinstance(state, (tuple, list)) or len(state) != 3 else \
+            " (a third item, phi, needs a [mixture] scene)"
+        raise ValueError(f"{name} must be None or a tuple {shape} (got {got}){extra}")
+    return tuple(state)
+
+
+def _batch_states(scenes, states):
+    """One initial state (or None) per scene of a batch."""
+    if states is None:
+        return [None] * len(scenes)
+    if not isinstance(states, list) or len(states) != len(scenes):
+        got = f"a list of {len(states)}" if isinstance(states, list) else f"a {type(states).__name__}"
+        raise ValueError(f"initial_state of a batch of {len(scenes)} scenes must be a list of {len(scenes)} "
+                         f"states, one (h, u) or None per scene (got {got})")
+    return [_state(s, state, f"initial_state[{b}]") for b, (s, state) in enumerate(zip(scenes, states))]
 
 
 class _Run:
@@ -101,10 +139,23 @@ class _Run:
         """The KT tendencies of the scenes ``rows`` (with their ``grid``) at state (q₁, m, q₃) and times t."""
         source = None
         if self.source is not None:
-            parts = zip(*(self.source(grid.nu, float(tb)) for tb in t))
+            parts = zip(*(self._source_terms(grid.nu, float(tb), rows) for tb in t))
             source = tuple(np.asarray(x, float).reshape(q1.shape) for x in parts)
         return tendencies(q1, m, grid, self.numerics, self.q1_tol[rows], source, q3,
                           None if self.eta is None else self.eta[rows])
+
+    def _source_terms(self, nu, t, rows):
+        """``source(nu, t)``: (s₁, s₂), or (s₁, s₂, s₃) when the scenes of ``rows`` are mixtures."""
+        terms = self.source(nu, t)
+        mixtures = all(s.mixture is not None for s in self.scenes[rows])
+        allowed = (2, 3) if mixtures else (2,)
+        if not isinstance(terms, (tuple, list)) or len(terms) not in allowed:
+            got = f"{len(terms)} items" if isinstance(terms, (tuple, list)) else f"a {type(terms).__name__}"
+            shape = "(s1, s2) or (s1, s2, s3)" if mixtures else "(s1, s2)"
+            extra = " (s3, the small grains' source, needs every scene to be a [mixture] scene)" \
+                if not mixtures and isinstance(terms, (tuple, list)) and len(terms) == 3 else ""
+            raise ValueError(f"source(nu, t) must return a tuple {shape} (got {got}){extra}")
+        return terms
 
     def _tendencies(self, q1, m, t, q3=None):
         if len(self.blocks) == 1:
@@ -175,6 +226,17 @@ class _Run:
             raise FloatingPointError(f"scene {b}: the step size collapsed at t = {self.t[b]:.6g} (local speed "
                                      f"{speed[b]:.3g}); the state is leaving the model's range")
 
+    def _refuse_drained(self, rows, q1, tau):
+        """h ≥ 0 always: the scheme keeps q₁ ≥ 0 under its CFL bound, but a ``source`` can drain
+        more than a cell holds. Refuse that step rather than clamp mass away unaccounted."""
+        drained = q1 < 0.0
+        if drained.any():
+            r, j = (int(i[0]) for i in np.nonzero(drained))
+            b = np.arange(len(self.scenes))[rows][r]
+            raise ValueError(f"source: in scene {b} at t = {self.t[b]:.6g} (step {tau[r]:.3g}) the source drains "
+                             f"more mass than the cell at nu = {self.grid.nu[j]:.6g} holds (q1 would be "
+                             f"{q1[r, j]:.3g} < 0); a drain s1 must vanish where h does, e.g. s1 = -rate * q1")
+
     def _shed(self):
         """Shed the cells of the active scenes that lost contact (ψ ≥ 0, ``shedding``); return the
         tendencies of the state after it (those whose ψ decided it, if nothing was shed)."""
@@ -221,6 +283,8 @@ class _Run:
             q1_euler = q1 + tau_col * tend.L1
             m_euler = clamp(m + tau_col * tend.R, tau_col * tend.friction)
             q1 = q1_euler if a == 0.0 else a * q1_0 + (1.0 - a) * q1_euler
+            if self.source is not None:
+                self._refuse_drained(rows, q1, tau)
             # The cells friction stopped in this stage are 0 (``clamp``) and stay so; a first stage
             # (a = 0) is its Euler step.
             m = m_euler if a == 0.0 else np.where(m_euler == 0.0, 0.0, a * m_0 + (1.0 - a) * m_euler)
