@@ -345,6 +345,7 @@ class _Run:
             "moving_fraction": moving / mass_final if mass_final > 0 else 0.0,
             "steps": int(self.steps[b]), "H_max": float(H[-1, j]), "nu_H_max": float(grid.nu[j]),
             "mass_shed_prograde": ledger.total(+1), "mass_shed_retrograde": ledger.total(-1),
+            "mass_shed_at_rest": ledger.total(0),  # ū₂ = 0 when it left; the three sum to mass_shed
             "rejected_steps": int(self.rejected[b]),
             "stop_reason": "rest" if self.stopped[b] and self.t_final[b] < scene.t_end else "t_end",
         }

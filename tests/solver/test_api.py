@@ -80,3 +80,16 @@ def test_numpy_integers_are_accepted_for_cells():
     assert type(Scene(cells=np.int32(64)).cells) is int
     with pytest.raises(ValueError, match="numerics.cells must be an integer"):
         Scene(cells=np.float64(64.0))
+
+
+def test_a_layer_shed_at_rest_is_its_own_bucket_and_the_three_buckets_sum_to_the_shed_mass():
+    """Above ω_sh^minor = √A₂ the whole resting layer lifts off at t = 0 with ū₂ = 0: neither
+    prograde nor retrograde. The at-rest bucket holds it all, the ledger's rows say u = 0."""
+    from regolith_ref import Body
+
+    r = solve(Scene(cells=64, t_end=1.0, omega=1.01 * Body(0.4).omega_sh_minor))
+    s = r.summary
+    assert s["mass_final"] == 0.0 and np.all(r.shed["shed_u"] == 0.0)
+    assert s["mass_shed_prograde"] == 0.0 and s["mass_shed_retrograde"] == 0.0
+    assert s["mass_shed_at_rest"] == s["mass_shed"] == pytest.approx(s["mass_initial"], rel=1e-14)
+    assert s["mass_shed_prograde"] + s["mass_shed_retrograde"] + s["mass_shed_at_rest"] == s["mass_shed"]

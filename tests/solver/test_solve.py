@@ -44,7 +44,7 @@ def test_mass_is_conserved_or_ledgered_and_depth_stays_nonnegative(scene):
     if not scene.shedding:
         assert s["mass_shed"] == 0.0 and r.shed["shed_mass"].size == 0
     assert s["mass_shed"] == pytest.approx(float(np.sum(r.shed["shed_mass"])), abs=0)
-    assert s["mass_shed_prograde"] + s["mass_shed_retrograde"] <= s["mass_shed"] * (1 + 1e-12) + 1e-300
+    assert s["mass_shed_prograde"] + s["mass_shed_retrograde"] + s["mass_shed_at_rest"] == s["mass_shed"]
 
 
 @settings(max_examples=8)
