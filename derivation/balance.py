@@ -175,6 +175,35 @@ forcing = (coefficient * particular + b2_printed / (eps * b1_printed)).subs(
 assert vanishes(forcing.subs(mu_e, mu), mu, nu)
 
 # %% [markdown]
+# ### A form without cancellation, for near-circular bodies
+# Near a circle (μ_E ≳ 20) the layer's depth h ~ e^{−μ_E} is far below P ~ 1/ε, so C W ≈ −P and
+# C W + P loses all its digits (at μ_E = 30, H = √g h comes out 5 % low; from μ_E = 35 it is 0).
+# Take the depth on the major axis, h₀ = h_eq(0), as the constant instead of C. With
+# a = A₁ − ω² and D = A₂ − A₁ (A₂ − A₁ itself from its cancellation-free form, ``Body``):
+#
+#   R(ν) = W(ν)/W(0) = (1 + D sin²ν/a)^{−1/2},
+#   h_eq = h₀ R + P(1 − R),   P(1 − R) = (ω_th² − ω²) sin²ν / (εα (a + D sin²ν)(1 + R)),
+#
+# since 1 − R = (1 − R²)/(1 + R) and 1 − R² = D sin²ν/(a + D sin²ν): the D of P cancels
+# symbolically. Both parts are sums, products and quotients of positive terms (below ω_sh, a > 0),
+# so each is accurate to a few ε for every μ_E; only h₀R + P(1 − R) near a dry edge (h → 0)
+# cancels, as any form must there.
+
+# %%
+h0_eq = sp.Symbol("h0", real=True)
+_a_axis = A1 - omega**2
+axis_ratio = 1 / sp.sqrt(1 + A2_minus_A1 * sp.sin(nu) ** 2 / _a_axis)
+axis_offset = (omega_th_sq - omega**2) * sp.sin(nu) ** 2 / (
+    eps * alpha * (_a_axis + A2_minus_A1 * sp.sin(nu) ** 2) * (1 + axis_ratio))
+_a_pos = sp.Symbol("a", positive=True)  # A₁ − ω² > 0 below ω_sh = √A₁, where the deposit exists
+_below_sh = {A1: omega**2 + _a_pos, A2: omega**2 + _a_pos + A2_minus_A1}
+_C_of_h0 = C_of_h.subs({sp.Symbol("h", real=True): h0_eq, W_eq: homogeneous.subs(nu, 0), P_eq: particular})
+assert sp.simplify((axis_ratio - homogeneous / homogeneous.subs(nu, 0)).subs(_below_sh)) == 0, "R = W/W(0)"
+assert sp.simplify((axis_offset - particular * (1 - axis_ratio)).subs(_below_sh)) == 0, "P(1 - R), cancelled"
+# the same deposit: h₀R + P(1 − R) = C W + P with C the one through h₀ at ν = 0
+assert sp.simplify((h0_eq * axis_ratio + axis_offset - h_eq.subs(C_eq, _C_of_h0)).subs(_below_sh)) == 0
+
+# %% [markdown]
 # ## The static balance for general φ: (2.39) at rest with the earth-pressure factor k
 # With ū₂ = 0, δ = 0, ∂/∂t = 0 but k kept, (2.39) with ψ = √g b₁ is again linear in h:
 #
@@ -442,6 +471,8 @@ EXPORTS = [
      "F_k = −b₂/(εk b₁ W_k), the integrand of the static deposit's particular part, (2.39)."),
     ("static_depth_parts", static_depth_parts, (C_eq, W_static, I_static),
      "The static deposit h = W_k (C + I_k) from its parts, I_k = ∫₀^ν F_k, (2.39)."),
+    ("equipotential_axis_parts", (axis_ratio, axis_offset), (nu, mu_e, omega, eps, A1, A2_minus_A1, omega_th_sq),
+     "(R, Q) with h_eq = h₀R + Q, h₀ the depth at ν = 0: R = W/W(0), Q = P(1 − R) without cancellation, (4.4)."),
     ("equipotential_constant", C_of_h, (Hh, W_eq, P_eq),
      "The C of the equipotential through depth h at a point with parts (W, P), (4.4) solved for C."),
     ("mixture_flux", printed_56, (Q1, Q2, Q3, GG, eps, omega, eta), "Small-grain flux of (5.6)."),

@@ -1,7 +1,9 @@
 """The equal-area equipotential deposit (4.4): the rest state of a frictionless fluid layer; and
 for general φ the static deposit of (2.39) with the earth-pressure factor k (k = 1 is (4.4)).
 
-The closed form of (4.4) (derivation/balance.py) is h(ν) = C/√(α(A(ν) − ω²)) + (ω_th² − ω²)/(εα(A₂ − A₁));
+The closed form of (4.4) (derivation/balance.py) is h(ν) = C/√(α(A(ν) − ω²)) + (ω_th² − ω²)/(εα(A₂ − A₁)),
+evaluated as h₀R(ν) + Q(ν) with the depth h₀ at ν = 0 in place of C (the same deposit without
+the cancellation of C W + P near a circle);
 with factor k it is h = W_k(ν)(C + ∫₀^ν F_k), the integral by 8-point Gauss–Legendre on each cell
 (F_k is analytic). The layer is dry where h < 0, and C is fixed so the deposit holds the scene's
 initial mass Σ g h Δν.
@@ -42,19 +44,15 @@ def equipotential(scene, mass=None, k=None):
         mass = float(np.sum(balance.mass_from_vertical_extent(vertical_extent(scene, nu), sqrt_g)) * dnu)
 
     if k is None:
-        def depth(C):
-            h = balance.equipotential_depth(nu, scene.mu_e, scene.omega, scene.epsilon, C, body.A1, body.A2,
-                                            body.A2_minus_A1, body.omega_th_sq)
-            return np.maximum(h, 0.0)
-    else:
-        if not k > 0.0:
-            raise ValueError(f"k must be > 0 (got {k!r})")
-        W = balance.static_homogeneous(nu, scene.mu_e, scene.omega, k, body.A1, body.A2)
-        integral = _integral_from_zero(lambda x: balance.static_forcing(x, scene.mu_e, scene.omega, scene.epsilon, k,
-                                                                        body.A1, body.A2, body.omega_th_sq), nu)
+        return _equipotential_from_axis(scene, body, nu, g, sqrt_g, dnu, mass)
+    if not k > 0.0:
+        raise ValueError(f"k must be > 0 (got {k!r})")
+    W = balance.static_homogeneous(nu, scene.mu_e, scene.omega, k, body.A1, body.A2)
+    integral = _integral_from_zero(lambda x: balance.static_forcing(x, scene.mu_e, scene.omega, scene.epsilon, k,
+                                                                    body.A1, body.A2, body.omega_th_sq), nu)
 
-        def depth(C):
-            return np.maximum(balance.static_depth_parts(C, W, integral), 0.0)
+    def depth(C):
+        return np.maximum(balance.static_depth_parts(C, W, integral), 0.0)
 
     def excess(C):
         return float(np.sum(balance.mass_from_depth(depth(C), g)) * dnu) - mass
@@ -66,6 +64,32 @@ def equipotential(scene, mass=None, k=None):
         hi *= 2.0
     C = brentq(excess, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
     h = depth(C)
+    return Equipotential(nu=nu, h=h, H=balance.vertical_extent(balance.mass_from_depth(h, g), sqrt_g), C=C, mass=mass)
+
+
+def _equipotential_from_axis(scene, body, nu, g, sqrt_g, dnu, mass):
+    """(4.4) as h = h₀R + Q with h₀ the depth at ν = 0 (derivation/balance.py): no cancellation for
+    any μ_E (C W + P loses every digit near a circle, where h ~ e^{−μ_E} ≪ P ~ 1/ε). The mass is
+    piecewise linear and increasing in h₀, so a bracket follows from the parts."""
+    R, Q = balance.equipotential_axis_parts(nu, scene.mu_e, scene.omega, scene.epsilon, body.A1, body.A2_minus_A1,
+                                            body.omega_th_sq)
+
+    def depth(h0):
+        return np.maximum(balance.equipotential_depth_parts(h0, R, Q), 0.0)
+
+    def excess(h0):
+        return float(np.sum(balance.mass_from_depth(depth(h0), g)) * dnu) - mass
+
+    lo = float(np.min(-Q / R))  # dry everywhere at or below it
+    # max(h, 0) ≥ h, so the mass at h₀ is at least Σ g (h₀R + Q)Δν: it reaches the target by hi
+    hi = max(lo, (mass / dnu - float(np.sum(balance.mass_from_depth(Q, g)))) / float(np.sum(
+        balance.mass_from_depth(R, g))))
+    hi += 1e-12 * abs(hi) + 1e-300
+    h0 = brentq(excess, lo, hi, xtol=1e-300, rtol=4 * np.finfo(float).eps, maxiter=200)
+    h = depth(h0)
+    W0 = balance.equipotential_homogeneous(0.0, scene.mu_e, scene.omega, body.A1, body.A2)
+    P = balance.equipotential_particular(scene.mu_e, scene.omega, scene.epsilon, body.A2_minus_A1, body.omega_th_sq)
+    C = float(balance.equipotential_constant(h0, W0, P))
     return Equipotential(nu=nu, h=h, H=balance.vertical_extent(balance.mass_from_depth(h, g), sqrt_g), C=C, mass=mass)
 
 

@@ -37,3 +37,50 @@ def test_static_balance_with_k_one_is_the_closed_form_of_4_4(mu_e, omega):
 def test_static_balance_refuses_a_nonpositive_k():
     with pytest.raises(ValueError, match="k must be > 0"):
         equipotential(Scene(omega=0.34, cells=64), k=0.0)
+
+
+def _oracle(scene, dps=150):
+    """H of (4.4) at `dps` digits (≥ 50 correct after the ~45 lost in A₂ − A₁ and C W + P at
+    μ_E = 50): the paper's closed form C/√(α(A(ν) − ω²)) + (ω_th² − ω²)/(εα(A₂ − A₁)) with A₁, A₂
+    from their defining Carlson forms (derivation/gravity.py) and ω_th² = A₁cosh²μ_E − A₂sinh²μ_E,
+    C fixed by the mass Σ g max(h, 0) Δν exactly: by the active set (wet cells), which is linear."""
+    import mpmath
+    import sympy as sp
+
+    from derivation import gravity
+    from derivation.special import MPMATH_FUNCTIONS
+
+    def mp(expr):
+        return sp.lambdify(gravity.mu_e, expr, modules=[MPMATH_FUNCTIONS, "mpmath"])
+
+    with mpmath.workdps(dps):
+        mu, omega, eps = mpmath.mpf(scene.mu_e), mpmath.mpf(scene.omega), mpmath.mpf(scene.epsilon)
+        A1, A2 = mp(gravity.A1_expr)(mu), mp(gravity.A2_expr)(mu)
+        omega_th_sq = A1 * mpmath.cosh(mu) ** 2 - A2 * mpmath.sinh(mu) ** 2
+        alpha = mpmath.sinh(mu) * mpmath.cosh(mu)
+        dnu = 2 * mpmath.pi / scene.cells
+        nu = [(j + mpmath.mpf(0.5)) * dnu for j in range(scene.cells)]
+        g = [mpmath.sinh(mu) ** 2 + mpmath.sin(x) ** 2 for x in nu]
+        mass = sum(mpmath.sqrt(gj) * scene.initial.H for gj in g)  # a uniform layer, × Δν
+        W = [1 / mpmath.sqrt(alpha * (A1 * mpmath.cos(x) ** 2 + A2 * mpmath.sin(x) ** 2 - omega**2)) for x in nu]
+        P = (omega_th_sq - omega**2) / (eps * alpha * (A2 - A1))
+        wet = [True] * scene.cells
+        for _ in range(100):
+            C = (mass - sum(gj * P for gj, w in zip(g, wet) if w)) / sum(gj * Wj for gj, Wj, w in zip(g, W, wet) if w)
+            h = [C * Wj + P for Wj in W]
+            now = [hj > 0 for hj in h]
+            if now == wet:
+                break
+            wet = now
+        return np.array([float(mpmath.sqrt(gj) * max(hj, 0)) for gj, hj in zip(g, h)])
+
+
+@pytest.mark.parametrize("mu_e", [1e-6, 1e-3, 0.05, 0.4, 3.0, 5.0, 12.0, 22.0, 30.0, 35.0, 42.0, 50.0])
+@pytest.mark.parametrize("rate", [0.0, 0.5, -0.9])
+def test_equipotential_matches_a_high_precision_oracle_over_the_whole_mu_e_range(mu_e, rate):
+    """μ_E from the needle to the circle ([1e-6, 50], what a scene accepts), ω = rate·ω_sh: H to
+    1e-12 of its largest value. The form C W + P lost all digits near the circle (μ_E ≥ 35: H ≡ 0)."""
+    scene = Scene(mu_e=mu_e, omega=rate * Body(mu_e).omega_sh, cells=64)
+    expected = _oracle(scene)
+    got = equipotential(scene).H
+    assert np.max(np.abs(got - expected)) <= 1e-12 * np.max(expected)

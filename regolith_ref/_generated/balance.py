@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "static_homogeneous", "static_forcing", "static_depth_parts", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "vertical_extent"]
+__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "static_homogeneous", "static_forcing", "static_depth_parts", "equipotential_axis_parts", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "vertical_extent"]
 
 
 def velocity_from_state(q1, q2, g, epsilon, omega):
@@ -175,6 +175,19 @@ def static_depth_parts(C, W_k, I_k):
     Operations: 2.
     """
     return W_k*(C + I_k)
+
+
+def equipotential_axis_parts(nu, mu_e, omega, epsilon, A1, A2_minus_A1, omega_th_sq):
+    """(R, Q) with h_eq = h₀R + Q, h₀ the depth at ν = 0: R = W/W(0), Q = P(1 − R) without cancellation, (4.4).
+
+    Operations: 21.
+    """
+    _x0 = omega**2
+    _x1 = A1 - _x0
+    _x2 = numpy.sin(nu)**2
+    _x3 = A2_minus_A1*_x2
+    _x4 = 1/numpy.sqrt(1 + _x3/_x1)
+    return (_x4, _x2*(-_x0 + omega_th_sq)/(epsilon*(_x1 + _x3)*(_x4 + 1)*numpy.sinh(mu_e)*numpy.cosh(mu_e)))
 
 
 def equipotential_constant(h, W, P):
