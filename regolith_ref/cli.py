@@ -153,8 +153,13 @@ def run(args):
     from regolith_ref.result import save, write_folder
     from regolith_ref.solver import solve
 
+    from regolith_ref.scene import SceneError
+
     scene, out = _scene_and_folder(args)
-    result = solve(scene, progress=_progress_bar())
+    try:
+        result = solve(scene, progress=_progress_bar())
+    except SceneError as error:  # refused before any step (numerics.max_steps): bad input, exit 2
+        raise UsageError(str(error)) from None
 
     def fill(folder):
         save(result, folder)

@@ -68,14 +68,31 @@ class Scene:
     shedding: bool = True
     output_times: tuple = ()
     mixture: Mixture | None = None
+    # The work budget: a run whose first CFL step predicts more steps to t_end is refused up front
+    # (``solver``), and a run that reaches it anyway stops with stop_reason = "max_steps". The
+    # default is 10× the longest of scenes/ (fig10 at N = 1024 to t = 300: 2e4 steps), about
+    # 100 s at N = 256 (0.5 ms a step, measured on a shared 2-core machine).
+    max_steps: int = 200_000
+    # The largest memory its snapshots may take (``snapshot_bytes``), in GB: a larger scene is refused.
+    max_snapshot_gb: float = 4.0
 
     def __post_init__(self):
-        if isinstance(self.cells, np.integer):  # a NumPy integer (np.int64(64), an array's element) is an int
-            object.__setattr__(self, "cells", int(self.cells))
+        for name in ("cells", "max_steps"):  # a NumPy integer (np.int64(64), an array's element) is an int
+            if isinstance(getattr(self, name), np.integer):
+                object.__setattr__(self, name, int(getattr(self, name)))
         _validate(self)
         if self.phi_deg is None:
             object.__setattr__(self, "phi_deg", float(self.delta_deg))
         object.__setattr__(self, "output_times", tuple(float(t) for t in self.output_times))
+
+    @property
+    def snapshot_bytes(self):
+        """Memory the snapshots take at their peak, while the result is built: per snapshot time
+        and cell, 8 bytes for each of the run's stored states (q₁, m, and q₃ of a mixture), their
+        stacked copies, the result's arrays (h, ū₂, H, q₂, and Φ̄ of a mixture) and the
+        temporaries of building them: 10 arrays (13 for a mixture); tracemalloc measures a peak
+        of 9.1 (12.1) at 8192 cells × 200 times (tests/solver/test_api.py)."""
+        return _snapshot_bytes(self)
 
     @property
     def times(self):
@@ -138,7 +155,8 @@ _TABLES = {
     "initial": {"kind": "kind", "H": "H", "nu0": "nu0", "amplitude": "amplitude", "width": "width",
                 "base": "base"},
     "numerics": {"cells": "cells", "t_end": "t_end", "cfl": "cfl", "limiter": "limiter", "theta": "theta",
-                 "integrator": "integrator", "variables": "variables", "preset": "preset"},
+                 "integrator": "integrator", "variables": "variables", "preset": "preset",
+                 "max_steps": "max_steps", "max_snapshot_gb": "max_snapshot_gb"},
     "physics": {"coriolis": "coriolis", "curvature": "curvature", "pressure": "pressure",
                 "shedding": "shedding"},
     "output": {"times": "output_times"},
@@ -248,11 +266,24 @@ def _validate(scene):
         _number("output.times", t, 0.0, scene.t_end)
     if list(times) != sorted(set(times)):
         raise SceneError("output.times must be strictly increasing")
+    if isinstance(scene.max_steps, bool) or not isinstance(scene.max_steps, int) or not 1 <= scene.max_steps <= 10**12:
+        raise SceneError(f"numerics.max_steps must be an integer in [1, 1e12] (got {scene.max_steps!r})")
+    _number(key("max_snapshot_gb"), scene.max_snapshot_gb, 0.0, math.inf, lo_open=True)
+    gigabytes = _snapshot_bytes(scene) / 1e9
+    if gigabytes > scene.max_snapshot_gb:
+        raise SceneError(f"numerics.max_snapshot_gb = {scene.max_snapshot_gb:g}: the snapshots would take about "
+                         f"{gigabytes:.3g} GB ({len(scene.times)} output times x numerics.cells = {scene.cells}); "
+                         "ask for fewer output.times or cells, or raise numerics.max_snapshot_gb")
     if scene.mixture is not None:
         if not isinstance(scene.mixture, Mixture):
             raise SceneError("mixture must be a Mixture")
         _number("mixture.small_fraction", scene.mixture.small_fraction, 0.0, 1.0)
         _number("mixture.eta", scene.mixture.eta, 0.0, 1.0)
+
+
+def _snapshot_bytes(scene):
+    arrays = 10 if scene.mixture is None else 13
+    return 8 * arrays * len(set(scene.output_times) | {float(scene.t_end)}) * scene.cells
 
 
 def _dune_reaches_a_cell(scene):

@@ -18,6 +18,7 @@ friction bound: the state is then a fixed point of the scheme, so nothing change
 """
 
 import math
+import warnings
 
 import numpy as np
 
@@ -28,7 +29,7 @@ from regolith_ref.grid import build_grid, grid_rows
 from regolith_ref.initial import initial_state as make_initial_state
 from regolith_ref.kt import Tendencies, tendencies
 from regolith_ref.result import Result
-from regolith_ref.scene import Scene
+from regolith_ref.scene import Scene, SceneError
 from regolith_ref.shedding import Ledger, shed
 from regolith_ref.timestepping import POSITIVITY_CFL, SSP
 
@@ -130,6 +131,8 @@ class _Run:
         self.stopped = np.zeros(B, bool)
         self.t_final = np.zeros(B)
         self.steps = np.zeros(B, int)
+        self.max_steps = np.array([s.max_steps for s in scenes])
+        self.halted = np.zeros(B, bool)  # stopped by numerics.max_steps before t_end
         self.rejected = np.zeros(B, int)
         rows = max(1, BLOCK_CELLS // self.grid.cells)
         self.blocks = [(slice(i, i + rows), grid_rows(self.grid, slice(i, i + rows))) for i in range(0, B, rows)] \
@@ -167,6 +170,8 @@ class _Run:
     def run(self):
         tend = self._shed()
         self._record(tend)
+        self._stop(self.active & self._at_rest(tend))
+        self._refuse_beyond_budget(tend)
         while self.active.any():
             self._stop(self.active & self._at_rest(tend))
             if not self.active.any():
@@ -174,6 +179,7 @@ class _Run:
             self._step(tend, self._step_size(tend))
             tend = self._shed()
             self._record(tend)
+            self._halt(self.active & (self.steps >= self.max_steps))
             if self.progress is not None:
                 ends = np.array([s.t_end for s in self.scenes])
                 self.progress(float(np.min(np.where(self.active, self.t / ends, 1.0))))
@@ -320,6 +326,34 @@ class _Run:
                 self.snapshots[b].append((time, self.q1[b].copy(), self.m[b].copy(), self._q3(b)))
             self.next_out[b] = len(self.times[b])
 
+    def _refuse_beyond_budget(self, tend):
+        """The work a run will take, estimated before it starts: the CFL step of the initial state
+        against t_end (plus one step per output time). Past ``numerics.max_steps`` it is refused,
+        rather than left to run for hours (μ_E = 1e-3: Δt ≈ 6e-8)."""
+        speed = tend.speed[:, 0]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tau = np.where(speed > 0.0, self.cfl * self.grid.dnu / speed, np.inf)
+        for b in np.nonzero(self.active & np.isfinite(speed))[0]:
+            scene = self.scenes[b]
+            estimate = (scene.t_end - self.t[b]) / tau[b] + len(self.times[b])
+            if estimate > scene.max_steps:
+                raise SceneError(f"numerics.max_steps = {scene.max_steps}: scene {b} would take about {estimate:.3g} "
+                                 f"steps (its first CFL step is {tau[b]:.3g} against numerics.t_end = {scene.t_end:g}); "
+                                 "shorten t_end, or raise numerics.max_steps to run it anyway")
+
+    def _halt(self, mask):
+        """Scenes that reached ``numerics.max_steps`` before t_end stop cleanly: the current state
+        becomes their last snapshot (at the time reached), with stop_reason = "max_steps"."""
+        for b in np.nonzero(mask)[0]:
+            self.active[b] = False
+            self.halted[b] = True
+            self.t_final[b] = self.t[b]
+            if not self.snapshots[b] or self.snapshots[b][-1][0] < self.t[b]:
+                self.snapshots[b].append((float(self.t[b]), self.q1[b].copy(), self.m[b].copy(), self._q3(b)))
+            warnings.warn(f"scene {b}: stopped after numerics.max_steps = {self.max_steps[b]} steps at "
+                          f"t = {self.t[b]:.6g} < t_end = {self.scenes[b].t_end:g} (stop_reason = \"max_steps\")",
+                          RuntimeWarning, stacklevel=4)
+
     def _q3(self, b):
         return None if self.q3 is None else self.q3[b].copy()
 
@@ -347,7 +381,8 @@ class _Run:
             "mass_shed_prograde": ledger.total(+1), "mass_shed_retrograde": ledger.total(-1),
             "mass_shed_at_rest": ledger.total(0),  # ū₂ = 0 when it left; the three sum to mass_shed
             "rejected_steps": int(self.rejected[b]),
-            "stop_reason": "rest" if self.stopped[b] and self.t_final[b] < scene.t_end else "t_end",
+            "stop_reason": "max_steps" if self.halted[b] else
+            "rest" if self.stopped[b] and self.t_final[b] < scene.t_end else "t_end",
         }
         phi = None
         if scene.mixture is not None:

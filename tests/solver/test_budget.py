@@ -1,0 +1,89 @@
+"""Never hang, never run out of memory in silence (issue 15): the work estimate before a run,
+``numerics.max_steps`` during it, and the snapshot memory estimate."""
+
+import math
+import re
+import tracemalloc
+import warnings
+
+import numpy as np
+import pytest
+
+from regolith_ref import Scene, solve
+from regolith_ref.cli import main
+from regolith_ref.scene import Mixture, SceneError
+from regolith_ref.solver import _Run
+
+
+def _first_cfl_step(scene):
+    run = _Run([scene], None, [None])
+    return scene.cfl * run.grid.dnu / float(run._tendencies(run.q1, run.m, run.t).speed[0, 0])
+
+
+def test_a_run_whose_first_cfl_step_predicts_more_than_max_steps_is_refused_before_it_starts():
+    """δ = 89.9°: friction ~ tan δ = 573 makes the first CFL step 4.5e-6, 2.2e6 steps to t = 10."""
+    scene = Scene(delta_deg=89.9)
+    estimate = scene.t_end / _first_cfl_step(scene) + len(scene.times)
+    assert estimate > scene.max_steps
+    with pytest.raises(SceneError, match=r"numerics.max_steps = 200000: scene 0 would take about "
+                                         + re.escape(f"{estimate:.3g}") + r" steps .*raise numerics.max_steps"):
+        solve(scene)
+
+
+def test_the_cli_refuses_an_over_budget_scene_with_exit_2_and_one_line(tmp_path, capsys):
+    path = tmp_path / "scene.toml"
+    path.write_text("[body]\nmu_e = 0.4\n[rotation]\nomega = 0.34\n[regolith]\ndelta_deg = 89.99\n"
+                    "[initial]\nH = 1.0\n[numerics]\ncells = 64\nt_end = 10.0\n")
+    assert main(["run", str(path), "--out", str(tmp_path / "out")]) == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and "numerics.max_steps = 200000" in lines[0], lines
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_run_that_reaches_max_steps_anyway_stops_cleanly_and_says_so():
+    """μ_E = 1e-3 (a needle) at rest: the first step predicts 685 steps to t = 0.5, but the step
+    collapses as the layer slides off the tips (210 000 steps in all). With max_steps = 1000 it
+    stops at step 1000: the state there is the last snapshot, the ledger closed, a warning."""
+    scene = Scene(mu_e=1e-3, omega=0.0, cells=64, t_end=0.5, max_steps=1000)
+    assert scene.t_end / _first_cfl_step(scene) + len(scene.times) < 1000
+    with pytest.warns(RuntimeWarning, match=r"scene 0: stopped after numerics.max_steps = 1000 steps"):
+        r = solve(scene)
+    s = r.summary
+    assert s["stop_reason"] == "max_steps" and s["steps"] == 1000 and not s["stopped"]
+    assert 0.0 < s["t_final"] < scene.t_end and r.t[-1] == s["t_final"]
+    assert abs(s["mass_final"] + s["mass_shed"] - s["mass_initial"]) <= 4 * np.finfo(float).eps * math.sqrt(1001) * \
+        s["mass_initial"]
+    assert all(np.all(np.isfinite(getattr(r, name))) for name in ("h", "u", "H", "q1", "q2")) and np.all(r.h >= 0)
+
+
+def test_max_steps_is_a_scene_key_with_a_range():
+    assert Scene.from_dict({"body": {}, "rotation": {}, "regolith": {}, "initial": {},
+                            "numerics": {"max_steps": 50}}).max_steps == 50
+    with pytest.raises(SceneError, match=r"numerics.max_steps must be an integer in \[1, 1e12\] \(got 0\)"):
+        Scene(max_steps=0)
+
+
+def test_snapshots_past_the_memory_limit_are_refused_and_the_limit_can_be_raised():
+    """The issue's case: 65 536 cells × 200 times is about 1 GB; 2²⁰ cells × 200 times 17 GB."""
+    times = tuple(float(t) for t in np.arange(1.0, 200.0))
+    assert Scene(cells=65536, t_end=200.0, output_times=times).snapshot_bytes == pytest.approx(1.05e9, rel=0.01)
+    with pytest.raises(SceneError, match=r"numerics.max_snapshot_gb = 4: the snapshots would take about 16.8 GB "
+                                         r"\(200 output times x numerics.cells = 1048576\)"):
+        Scene(cells=2**20, t_end=200.0, output_times=times)
+    assert Scene(cells=2**20, t_end=200.0, output_times=times, max_snapshot_gb=20.0).max_snapshot_gb == 20.0
+
+
+@pytest.mark.parametrize("mixture", [None, Mixture(0.3, 0.5)], ids=["mono", "mixture"])
+def test_the_snapshot_memory_estimate_bounds_the_measured_peak(mixture):
+    """tracemalloc's peak over a whole solve (NumPy reports its buffers to it) is at most the
+    estimate, and within 70 % of it: the estimate is what the snapshots cost, not a guess."""
+    scene = Scene(cells=4096, t_end=0.01, output_times=tuple(np.linspace(1e-4, 9.9e-3, 99)), mixture=mixture)
+    tracemalloc.start()
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            solve(scene)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert 0.7 * scene.snapshot_bytes <= peak <= scene.snapshot_bytes, peak / scene.snapshot_bytes
