@@ -14,6 +14,14 @@ import tomllib
 
 from regolith_ref.body import MU_E_MAX, MU_E_MIN
 
+# The coarsest grid. Below it a wet/dry front is about one cell wide and the near-empty front
+# cell's KT face velocity (ū ≈ 40 at N = 16) collapses the time step: N = 16 takes Δt down to
+# 1/280 of the CFL step of the O(1) speeds (239 steps redone), N = 8 redoes 72 of 73 steps and
+# sheds 0.65 of the layer against 0.09 at N = 16; from N = 32 the step answers to speeds ≤ 6
+# (tests/test_extremes.py). The cause is in the resting-face rules of ``kt``.
+MIN_CELLS = 32
+_FEW_CELLS = ("on fewer cells a wet/dry front is one cell wide and its near-empty cell's velocity collapses "
+              "the time step (N = 16: Δt falls to 1/280 of the CFL step; N = 8: 72 of 73 steps redone)")
 LIMITERS = ("minmod", "mc", "none")
 INTEGRATORS = ("ssp-rk2", "ssp-rk3")
 VARIABLES = ("momentum", "velocity", "equilibrium")
@@ -96,8 +104,8 @@ class Scene:
 
     @property
     def times(self):
-        """Snapshot times: the requested ones and t_end, ascending."""
-        return tuple(sorted(set(self.output_times) | {float(self.t_end)}))
+        """Snapshot times: t = 0 (the initial layer, always), the requested ones and t_end, ascending."""
+        return tuple(sorted(set(self.output_times) | {0.0, float(self.t_end)}))
 
     def replace(self, **changes):
         """A validated copy with some fields changed."""
@@ -235,14 +243,17 @@ def _validate(scene):
         _number("initial.base", init.base, 0.0, math.inf)
         if init.amplitude + init.base <= 0.0:
             raise SceneError("initial.amplitude + initial.base must be > 0 (the layer would be empty)")
-        if init.base == 0.0 and isinstance(scene.cells, int) and scene.cells >= 8 and not _dune_reaches_a_cell(scene):
+        if init.base == 0.0 and isinstance(scene.cells, int) and scene.cells >= MIN_CELLS \
+                and not _dune_reaches_a_cell(scene):
             dnu = 2 * math.pi / scene.cells  # at width ≥ Δν/60 the nearest centre is ≤ 30 widths away
             raise SceneError(f"initial.width must be >= {dnu / 60:.3g} (Δν/60) when initial.base = 0: on "
                              f"numerics.cells = {scene.cells} the dune misses every cell centre (got {init.width!r})")
     else:
         raise SceneError(f"initial.kind must be \"uniform\" or \"dune\" (got {init.kind!r})")
-    if isinstance(scene.cells, bool) or not isinstance(scene.cells, int) or not 8 <= scene.cells <= 2**20:
-        raise SceneError(f"numerics.cells must be an integer in [8, {2**20}] (got {scene.cells!r})")
+    if isinstance(scene.cells, bool) or not isinstance(scene.cells, int) or not MIN_CELLS <= scene.cells <= 2**20:
+        why = "" if not isinstance(scene.cells, int) or isinstance(scene.cells, bool) or not 0 < scene.cells < MIN_CELLS \
+            else f": {_FEW_CELLS}"
+        raise SceneError(f"numerics.cells must be an integer in [{MIN_CELLS}, {2**20}] (got {scene.cells!r}){why}")
     _number(key("t_end"), scene.t_end, 0.0, 1e7, lo_open=True)
     _number(key("cfl"), scene.cfl, 0.0, 0.5, lo_open=True)
     if scene.limiter not in LIMITERS:
@@ -283,7 +294,7 @@ def _validate(scene):
 
 def _snapshot_bytes(scene):
     arrays = 10 if scene.mixture is None else 13
-    return 8 * arrays * len(set(scene.output_times) | {float(scene.t_end)}) * scene.cells
+    return 8 * arrays * len(set(scene.output_times) | {0.0, float(scene.t_end)}) * scene.cells
 
 
 def _dune_reaches_a_cell(scene):

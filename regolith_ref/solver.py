@@ -40,6 +40,9 @@ DRY_FRACTION = 1e-6
 # Cells per operator call in a large batch (benchmarks/bench_solver.py: a (2, B, N) face array of
 # this size still fits the cache of the machine in reports/performance.md).
 BLOCK_CELLS = 8192
+# Consecutive steps too small for numerics.max_steps before the step-collapse guard stops a run:
+# short stiff moments (a redone step, an output time) last a few steps.
+COLLAPSE_STEPS = 200
 
 
 def solve(scene, source=None, initial_state=None, progress=None):
@@ -133,6 +136,7 @@ class _Run:
         self.steps = np.zeros(B, int)
         self.max_steps = np.array([s.max_steps for s in scenes])
         self.halted = np.zeros(B, bool)  # stopped by numerics.max_steps before t_end
+        self.over_budget = np.zeros(B, int)  # consecutive steps whose size projects past max_steps
         self.rejected = np.zeros(B, int)
         rows = max(1, BLOCK_CELLS // self.grid.cells)
         self.blocks = [(slice(i, i + rows), grid_rows(self.grid, slice(i, i + rows))) for i in range(0, B, rows)] \
@@ -176,10 +180,11 @@ class _Run:
             self._stop(self.active & self._at_rest(tend))
             if not self.active.any():
                 break
+            t_before = self.t.copy()
             self._step(tend, self._step_size(tend))
             tend = self._shed()
             self._record(tend)
-            self._halt(self.active & (self.steps >= self.max_steps))
+            self._halt(self.active & ((self.steps >= self.max_steps) | self._collapsed(self.t - t_before)))
             if self.progress is not None:
                 ends = np.array([s.t_end for s in self.scenes])
                 self.progress(float(np.min(np.where(self.active, self.t / ends, 1.0))))
@@ -341,6 +346,18 @@ class _Run:
                                  f"steps (its first CFL step is {tau[b]:.3g} against numerics.t_end = {scene.t_end:g}); "
                                  "shorten t_end, or raise numerics.max_steps to run it anyway")
 
+    def _collapsed(self, tau):
+        """The step-collapse guard: a step size that, held to t_end, would take the run past
+        ``numerics.max_steps``, for COLLAPSE_STEPS steps in a row. A stiff moment passes in a few
+        steps; a collapse (a near-empty cell's spurious speed) does not, and is stopped when it
+        starts instead of after max_steps tiny steps."""
+        ends = np.array([s.t_end for s in self.scenes])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            projected = self.steps + np.where(tau > 0.0, (ends - self.t) / tau, np.inf)
+        over = self.active & (projected > self.max_steps)
+        self.over_budget = np.where(over, self.over_budget + 1, 0)
+        return self.over_budget >= COLLAPSE_STEPS
+
     def _halt(self, mask):
         """Scenes that reached ``numerics.max_steps`` before t_end stop cleanly: the current state
         becomes their last snapshot (at the time reached), with stop_reason = "max_steps"."""
@@ -350,9 +367,11 @@ class _Run:
             self.t_final[b] = self.t[b]
             if not self.snapshots[b] or self.snapshots[b][-1][0] < self.t[b]:
                 self.snapshots[b].append((float(self.t[b]), self.q1[b].copy(), self.m[b].copy(), self._q3(b)))
-            warnings.warn(f"scene {b}: stopped after numerics.max_steps = {self.max_steps[b]} steps at "
-                          f"t = {self.t[b]:.6g} < t_end = {self.scenes[b].t_end:g} (stop_reason = \"max_steps\")",
-                          RuntimeWarning, stacklevel=4)
+            why = f"after numerics.max_steps = {self.max_steps[b]} steps" if self.steps[b] >= self.max_steps[b] else \
+                (f"after {self.steps[b]} steps: its step size collapsed (the last {COLLAPSE_STEPS} would each take it "
+                 f"past numerics.max_steps = {self.max_steps[b]} before t_end)")
+            warnings.warn(f"scene {b}: stopped {why} at t = {self.t[b]:.6g} < t_end = {self.scenes[b].t_end:g} "
+                          "(stop_reason = \"max_steps\")", RuntimeWarning, stacklevel=4)
 
     def _q3(self, b):
         return None if self.q3 is None else self.q3[b].copy()
@@ -383,6 +402,11 @@ class _Run:
             "rejected_steps": int(self.rejected[b]),
             "stop_reason": "max_steps" if self.halted[b] else
             "rest" if self.stopped[b] and self.t_final[b] < scene.t_end else "t_end",
+            # A run that stops at rest before t_end copies its rest state into the snapshots it has
+            # not reached: t_rest is when it came to rest (None otherwise), the snapshots at
+            # t > t_rest are that state.
+            "t_rest": float(self.t_final[b]) if self.stopped[b] and self.t_final[b] < scene.t_end else None,
+            "rest_snapshots": int(np.sum(t > self.t_final[b])) if self.stopped[b] else 0,
         }
         phi = None
         if scene.mixture is not None:

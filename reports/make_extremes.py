@@ -34,8 +34,6 @@ def _row(row):
         verdict = "pass"
     except AssertionError:
         physics, verdict = "—", f"**FAIL**: {_failed_check(m)}"
-    if row.bug:
-        verdict += " — known bug, xfail"
     outcome = f"t_end {s['t_final']:g}" if s["stop_reason"] == "t_end" else f"rest at t = {s['t_final']:.4g}"
     dt = "—" if math.isnan(m.min_dt) else f"{m.min_dt / m.dt_cfl0:.2e}"
     a_eff = "—" if math.isnan(m.min_dt) else f"{m.a_eff:.3g}"

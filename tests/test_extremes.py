@@ -181,7 +181,6 @@ class Row:
     scene: Scene  # the full row (report, --run-slow)
     ci: Scene | None = None  # its reduced version in the default profile
     physics: object = None
-    bug: str = ""  # a known solver bug this row trips: the test is xfail(strict) until it is fixed
 
     @property
     def quick(self):
@@ -220,9 +219,9 @@ ROWS = (
     Row("dune A = 30, w = 0.02, ε = 0.1", _s(initial=_DUNE, epsilon=0.1, t_end=5.0)),
     Row("dune A = 1000, w = 0.05, no base", _s(initial=Initial(kind="dune", amplitude=1000.0, width=0.05,
                                                                       base=0.0), t_end=2.0)),
-    Row("N = 16", _s(cells=16), bug=(
-        "bug: at N = 16 a wet/dry front cell gets a near-empty stage state with ū ≈ 40 (stage speed "
-        "43): Δt dips to 1/280 of the CFL step of ω = 0.34's O(1) speeds; 239 steps redone (N ≥ 32: a_eff ≤ 6)")),
+    # The coarsest grid a scene accepts (scene.MIN_CELLS): at N = 16 a near-empty wet/dry front
+    # cell got ū ≈ 40 and Δt fell to 1/280 of the CFL step (239 steps redone); N = 16 is refused.
+    Row("N = 32", _s(cells=32)),
     Row("N = 16384, t = 1", _s(cells=16384, t_end=1.0), ci=_s(cells=4096, t_end=0.5)),
     Row("t = 2000, δ = φ = 0.1° (figure 10), N = 128",
         Scene(omega=0.34, delta_deg=0.1, cells=128, t_end=2000.0),
@@ -234,8 +233,7 @@ ROWS = (
 
 
 def _params(rows):
-    return [pytest.param(row, id=row.name, marks=[pytest.mark.xfail(strict=True, reason=row.bug)] if row.bug else [])
-            for row in rows]
+    return [pytest.param(row, id=row.name) for row in rows]
 
 
 @pytest.mark.parametrize("row", _params(ROWS))
@@ -289,7 +287,8 @@ REFUSALS = (  # (edit, key, allowed range as the message gives it)
     ("mu_e = 0.4", "mu_e = 60.0", "body.mu_e", "[1e-06, 50]"),
     ("omega = 0.34", "omega = nan", "rotation.omega", "finite"),
     ("H = 1.0", "H = 0.0", "initial.H", "(0, inf]"),
-    ("cells = 64", "cells = 4", "numerics.cells", "[8, 1048576]"),
+    ("cells = 64", "cells = 4", "numerics.cells", "[32, 1048576]"),
+    ("cells = 64", "cells = 16", "numerics.cells", "[32, 1048576]"),
     ("t_end = 1.0", "t_end = 0.0", "numerics.t_end", "(0, 1e+07]"),
     ("kind = \"uniform\"\nH = 1.0", "kind = \"dune\"\nwidth = 0.0", "initial.width", "(0, 3.14159]"),
 )

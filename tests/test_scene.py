@@ -22,7 +22,7 @@ def _with(table, key, value):
 def test_contract_example_and_defaults():
     scene = Scene.from_dict(BASE)
     assert scene.phi_deg == 4.0 and scene.cfl == 0.4 and scene.coriolis and scene.shedding
-    assert scene.times == (200.0,)
+    assert scene.times == (0.0, 200.0)  # t = 0 is always a snapshot (issue 15)
     dune = Scene.from_dict({**BASE, "initial": {"kind": "dune", "nu0": 3.14159, "amplitude": 3.0,
                                                   "width": 0.15, "base": 0.05},
                             "physics": {"pressure": False}, "output": {"times": [0.0, 5.0, 10.0]}})
@@ -44,7 +44,8 @@ def test_shipped_scenes_load(path):
     ("regolith", "phi_deg", 3.0, "regolith.phi_deg must be in [4, 90)"),
     ("regolith", "epsilon", 0.0, "regolith.epsilon must be in (0, 0.1]"),
     ("regolith", "epsilon", 0.2, "regolith.epsilon must be in (0, 0.1]"),
-    ("numerics", "cells", 4, "numerics.cells must be an integer in [8, 1048576]"),
+    ("numerics", "cells", 4, "numerics.cells must be an integer in [32, 1048576]"),
+    ("numerics", "cells", 16, "numerics.cells must be an integer in [32, 1048576] (got 16): on fewer cells a wet/dry front"),
     ("numerics", "cells", 64.0, "numerics.cells must be an integer"),
     ("numerics", "t_end", -1.0, "numerics.t_end must be in (0, 1e+07]"),
     ("numerics", "cfl", 0.8, "numerics.cfl must be in (0, 0.5]"),

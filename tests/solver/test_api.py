@@ -93,3 +93,22 @@ def test_a_layer_shed_at_rest_is_its_own_bucket_and_the_three_buckets_sum_to_the
     assert s["mass_shed_prograde"] == 0.0 and s["mass_shed_retrograde"] == 0.0
     assert s["mass_shed_at_rest"] == s["mass_shed"] == pytest.approx(s["mass_initial"], rel=1e-14)
     assert s["mass_shed_prograde"] + s["mass_shed_retrograde"] + s["mass_shed_at_rest"] == s["mass_shed"]
+
+
+def test_a_run_without_output_times_records_the_initial_layer_at_t_0_too():
+    scene = Scene(cells=32, t_end=0.5)
+    r = solve(scene)
+    assert r.t.tolist() == [0.0, 0.5]
+    assert np.array_equal(r.q1[0], solve(scene.replace(t_end=0.5, output_times=(0.0,))).q1[0])
+    assert np.all(r.u[0] == 0.0) and np.all(r.H[0] == 1.0)  # the [initial] layer: uniform H = 1 at rest
+
+
+def test_snapshots_after_a_run_comes_to_rest_are_labelled_as_the_rest_state():
+    """δ = 45°, ω = 0.6 is inside the static band: at rest from t = 0. The snapshots asked for at
+    t = 1, 2 and t_end are the rest state, and the summary says so (t_rest, rest_snapshots)."""
+    r = solve(Scene(cells=32, t_end=3.0, delta_deg=45.0, omega=0.6, output_times=(1.0, 2.0)))
+    s = r.summary
+    assert s["stop_reason"] == "rest" and s["t_rest"] == 0.0 and s["rest_snapshots"] == 3
+    assert r.t.tolist() == [0.0, 1.0, 2.0, 3.0] and all(np.array_equal(r.H[0], H) for H in r.H)
+    moving = solve(Scene(cells=32, t_end=0.5)).summary
+    assert moving["stop_reason"] == "t_end" and moving["t_rest"] is None and moving["rest_snapshots"] == 0

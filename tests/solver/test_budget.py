@@ -12,7 +12,7 @@ import pytest
 from regolith_ref import Scene, solve
 from regolith_ref.cli import main
 from regolith_ref.scene import Mixture, SceneError
-from regolith_ref.solver import _Run
+from regolith_ref.solver import COLLAPSE_STEPS, _Run
 
 
 def _first_cfl_step(scene):
@@ -40,20 +40,40 @@ def test_the_cli_refuses_an_over_budget_scene_with_exit_2_and_one_line(tmp_path,
     assert not (tmp_path / "out").exists()
 
 
-def test_a_run_that_reaches_max_steps_anyway_stops_cleanly_and_says_so():
-    """μ_E = 1e-3 (a needle) at rest: the first step predicts 685 steps to t = 0.5, but the step
-    collapses as the layer slides off the tips (210 000 steps in all). With max_steps = 1000 it
-    stops at step 1000: the state there is the last snapshot, the ledger closed, a warning."""
-    scene = Scene(mu_e=1e-3, omega=0.0, cells=64, t_end=0.5, max_steps=1000)
-    assert scene.t_end / _first_cfl_step(scene) + len(scene.times) < 1000
-    with pytest.warns(RuntimeWarning, match=r"scene 0: stopped after numerics.max_steps = 1000 steps"):
-        r = solve(scene)
+def _check_stopped_cleanly(r, scene):
     s = r.summary
-    assert s["stop_reason"] == "max_steps" and s["steps"] == 1000 and not s["stopped"]
-    assert 0.0 < s["t_final"] < scene.t_end and r.t[-1] == s["t_final"]
-    assert abs(s["mass_final"] + s["mass_shed"] - s["mass_initial"]) <= 4 * np.finfo(float).eps * math.sqrt(1001) * \
-        s["mass_initial"]
+    assert s["stop_reason"] == "max_steps" and not s["stopped"]
+    assert 0.0 < s["t_final"] < scene.t_end and r.t[-1] == s["t_final"] and r.t[0] == 0.0
+    bound = 4 * np.finfo(float).eps * math.sqrt(s["steps"] + 1) * s["mass_initial"]
+    assert abs(s["mass_final"] + s["mass_shed"] - s["mass_initial"]) <= bound
     assert all(np.all(np.isfinite(getattr(r, name))) for name in ("h", "u", "H", "q1", "q2")) and np.all(r.h >= 0)
+
+
+# μ_E = 1e-3 (a needle) at rest: the first CFL step predicts 70 steps to t = 0.05, but the step
+# collapses at once as the layer slides off the tips (21 042 steps in all, 2e5 to t = 0.5).
+NEEDLE = Scene(mu_e=1e-3, omega=0.0, cells=64, t_end=0.05)
+
+
+def test_a_run_that_reaches_max_steps_anyway_stops_cleanly_and_says_so():
+    """max_steps = 150, above the estimate (70) and below the COLLAPSE_STEPS = 200 the guard waits:
+    the run stops at step 150, the state there its last snapshot, the ledger closed, a warning."""
+    scene = NEEDLE.replace(max_steps=150)
+    assert scene.t_end / _first_cfl_step(scene) + len(scene.times) < 150
+    with pytest.warns(RuntimeWarning, match=r"scene 0: stopped after numerics.max_steps = 150 steps at t = "):
+        r = solve(scene)
+    assert r.summary["steps"] == 150
+    _check_stopped_cleanly(r, scene)
+
+
+def test_the_step_collapse_guard_stops_a_run_when_its_step_size_projects_past_max_steps():
+    """The default budget (2e5) over t = 0.5: the step size after the collapse, held to t_end,
+    would need more than 2e5 steps, so the guard stops the run after COLLAPSE_STEPS = 200 such
+    steps in a row (from step 13 on) instead of running 2e5 tiny steps (90 s)."""
+    scene = NEEDLE.replace(t_end=0.5)
+    with pytest.warns(RuntimeWarning, match=r"stopped after \d+ steps: its step size collapsed"):
+        r = solve(scene)
+    assert COLLAPSE_STEPS <= r.summary["steps"] <= COLLAPSE_STEPS + 20
+    _check_stopped_cleanly(r, scene)
 
 
 def test_max_steps_is_a_scene_key_with_a_range():
@@ -65,7 +85,7 @@ def test_max_steps_is_a_scene_key_with_a_range():
 
 def test_snapshots_past_the_memory_limit_are_refused_and_the_limit_can_be_raised():
     """The issue's case: 65 536 cells × 200 times is about 1 GB; 2²⁰ cells × 200 times 17 GB."""
-    times = tuple(float(t) for t in np.arange(1.0, 200.0))
+    times = tuple(float(t) for t in np.arange(1.0, 199.0))  # with t = 0 and t_end: 200 times
     assert Scene(cells=65536, t_end=200.0, output_times=times).snapshot_bytes == pytest.approx(1.05e9, rel=0.01)
     with pytest.raises(SceneError, match=r"numerics.max_snapshot_gb = 4: the snapshots would take about 16.8 GB "
                                          r"\(200 output times x numerics.cells = 1048576\)"):

@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings, strategies as st
+from hypothesis import example, given, settings, strategies as st
 
 from derivation import mixture_mms as mms
 from derivation.geometry import mu_e as mu_e_symbol, nu as nu_symbol
@@ -53,8 +53,25 @@ def _run_checking_stages(scene):
     return run.run()[0]
 
 
+# A scene of this strategy that ran for minutes: its step size collapses at t ≈ 0.96 to ~1e-6 (a
+# thin fast needle-ish body, ω = −0.91, all small grains with η = 0), 2e5 steps reaching only
+# t = 1.19 in 143 s (and 568 s once, replaying it in a local checkout). The step-collapse guard
+# (solver.COLLAPSE_STEPS) now stops it cleanly after ~3000 steps, in about 2 s.
+COLLAPSING = Scene(mu_e=0.2, omega=-0.9118201256261996, delta_deg=15.200698139138508, epsilon=0.001,
+                   initial=Initial(kind="uniform", H=1.969182667187245), cells=128, t_end=1.6073915549464255,
+                   limiter="mc", shedding=False, mixture=Mixture(small_fraction=1.0, eta=0.0))
+
+
+def test_the_scene_that_once_ran_for_minutes_is_stopped_by_the_step_collapse_guard():
+    with pytest.warns(RuntimeWarning, match=r"its step size collapsed"):
+        r = solve(COLLAPSING)
+    assert r.summary["stop_reason"] == "max_steps" and r.summary["steps"] < 4000 and r.summary["t_final"] < 1.0
+
+
 @settings(max_examples=40)
 @given(mixture_scenes())
+@example(COLLAPSING)
+@pytest.mark.filterwarnings("ignore:scene 0. stopped after:RuntimeWarning")  # COLLAPSING: checked above
 def test_small_grains_stay_between_zero_and_the_bulk_and_each_species_is_conserved(scene):
     r = _run_checking_stages(scene)
     s = r.summary

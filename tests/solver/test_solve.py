@@ -140,7 +140,7 @@ def test_figure_10_near_frictionless_layer_approaches_the_equipotential(omega):
 
 def test_physics_switches_enter_as_zero_coefficients():
     """Each switch removes its own coefficients only: Coriolis ω, curvature α and β, pressure k."""
-    base = Scene(omega=0.6, delta_deg=5.0, cells=16)
+    base = Scene(omega=0.6, delta_deg=5.0, cells=32)
     on = build_grid([base])
     for name, fields in (("coriolis", ("omega",)), ("curvature", ("alpha_g2", "alpha_g2_face", "c_beta")),
                          ("pressure", ("k_active", "k_passive", "c_beta_p"))):
