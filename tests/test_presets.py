@@ -57,10 +57,15 @@ def test_velocity_reconstruction_is_second_order_on_the_manufactured_solution():
     assert np.log2(errors[-2] / errors[-1]) >= 1.9, errors
 
 
-def test_a_collapsing_step_raises_instead_of_retrying_forever():
+def test_a_collapsing_step_stops_the_run_instead_of_retrying_forever():
     """Shedding off above ω_sh keeps a layer that should leave the body: ψ > 0 grows without bound.
-    With ū₂ reconstructed the state overflows; the solver says so rather than halving Δt forever."""
+    With ū₂ reconstructed the step collapses towards overflow; the step-collapse guard stops the
+    run where the collapse began (t ≈ 0.64), finite, and says so (issue 15; before it, the
+    round-off guard raised FloatingPointError once the state overflowed)."""
     scene = Scene(mu_e=0.2467, omega=1.095, delta_deg=18.26, epsilon=0.0197, cells=64, t_end=1.05, shedding=False,
                   variables="velocity", initial=Initial(kind="dune", nu0=2.57, amplitude=3.31, width=0.559, base=0.5))
-    with np.errstate(all="ignore"), pytest.raises(FloatingPointError, match="step size collapsed"):
-        solve(scene)
+    with pytest.warns(RuntimeWarning, match="its step size collapsed"):
+        r = solve(scene)
+    s = r.summary
+    assert s["stop_reason"] == "max_steps" and s["t_final"] < scene.t_end
+    assert all(np.all(np.isfinite(x)) for x in (r.h, r.u, r.q2)) and np.all(r.h >= 0.0)
