@@ -192,11 +192,15 @@ def run(args):
     from regolith_ref.result import save
     from regolith_ref.solver import solve
 
+    from regolith_ref.scene import SceneError
+
     scene, folder = _scene_and_folder(args, "run")
 
     def compute():
         try:
             return solve(scene, progress=_progress_bar())
+        except SceneError as error:  # refused before any step (numerics.max_steps): bad input, exit 2
+            raise UsageError(str(error)) from None
         except FloatingPointError as error:  # the solver's step-collapse guard
             raise RunError(f"the run failed: {error}: change the scene (see the scene keys' ranges in "
                            f"the README; a milder body.mu_e, rotation.omega or initial layer)") from None

@@ -18,6 +18,7 @@ friction bound: the state is then a fixed point of the scheme, so nothing change
 """
 
 import math
+import warnings
 
 import numpy as np
 
@@ -29,7 +30,7 @@ from regolith_ref.grid import build_grid, grid_rows
 from regolith_ref.initial import initial_state as make_initial_state
 from regolith_ref.kt import Tendencies, tendencies
 from regolith_ref.result import Result
-from regolith_ref.scene import Scene
+from regolith_ref.scene import Scene, SceneError
 from regolith_ref.shedding import Ledger, shed
 from regolith_ref.timestepping import POSITIVITY_CFL, SSP
 
@@ -40,6 +41,9 @@ DRY_FRACTION = 1e-6
 # Cells per operator call in a large batch (benchmarks/bench_solver.py: a (2, B, N) face array of
 # this size still fits the cache of the machine in reports/performance.md).
 BLOCK_CELLS = 8192
+# Consecutive steps too small for numerics.max_steps before the step-collapse guard stops a run:
+# short stiff moments (a redone step, an output time) last a few steps.
+COLLAPSE_STEPS = 200
 
 
 def solve(scene, source=None, initial_state=None, progress=None):
@@ -51,15 +55,53 @@ def solve(scene, source=None, initial_state=None, progress=None):
     ``progress(fraction)`` is called as the run advances.
     """
     single = isinstance(scene, Scene)
-    scenes = [scene] if single else list(scene)
+    scenes = [scene] if single else _batch(scene)
     if not scenes:
         return []
     numerics = {(s.limiter, s.theta, s.integrator, s.variables) for s in scenes}
     if len(numerics) != 1:
         raise ValueError("a batch must share numerics.limiter, theta, integrator and variables")
-    states = [initial_state] if single else (initial_state or [None] * len(scenes))
+    states = [_state(scene, initial_state, "initial_state")] if single else _batch_states(scenes, initial_state)
+    if source is not None and not callable(source):
+        raise TypeError(f"source must be a function (nu, t) -> (s1, s2) (got {type(source).__name__})")
     results = _Run(scenes, source, states, progress).run()
     return results[0] if single else results
+
+
+def _batch(scenes):
+    """The scenes of ``solve``'s first argument, when it is not one Scene: a list or tuple of Scenes."""
+    if not isinstance(scenes, (list, tuple)) or not all(isinstance(s, Scene) for s in scenes):
+        got = type(scenes).__name__ if not isinstance(scenes, (list, tuple)) else \
+            f"a {type(scenes).__name__} holding a {next(type(s).__name__ for s in scenes if not isinstance(s, Scene))}"
+        raise TypeError(f"solve takes a Scene or a list of Scenes (got {got}); read a scene file with "
+                        "Scene.from_toml(path), a mapping of its tables with Scene.from_dict(mapping)")
+    return list(scenes)
+
+
+def _state(scene, state, name):
+    """One scene's initial state: None, (h, u), or (h, u, phi) for a mixture scene."""
+    if state is None:
+        return None
+    parts = 3 if scene.mixture is not None else 2
+    shape = "(h, u) or (h, u, phi)" if parts == 3 else "(h, u)"
+    if not isinstance(state, (tuple, list)) or len(state) not in (2, parts):
+        got = f"a {type(state).__name__} of {len(state)} items" if isinstance(state, (tuple, list)) else \
+            f"a {type(state).__name__}"
+        extra = "" if parts == 3 or not isinstance(state, (tuple, list)) or len(state) != 3 else \
+            " (a third item, phi, needs a [mixture] scene)"
+        raise ValueError(f"{name} must be None or a tuple {shape} (got {got}){extra}")
+    return tuple(state)
+
+
+def _batch_states(scenes, states):
+    """One initial state (or None) per scene of a batch."""
+    if states is None:
+        return [None] * len(scenes)
+    if not isinstance(states, list) or len(states) != len(scenes):
+        got = f"a list of {len(states)}" if isinstance(states, list) else f"a {type(states).__name__}"
+        raise ValueError(f"initial_state of a batch of {len(scenes)} scenes must be a list of {len(scenes)} "
+                         f"states, one (h, u) or None per scene (got {got})")
+    return [_state(s, state, f"initial_state[{b}]") for b, (s, state) in enumerate(zip(scenes, states))]
 
 
 class _Run:
@@ -93,6 +135,9 @@ class _Run:
         self.stopped = np.zeros(B, bool)
         self.t_final = np.zeros(B)
         self.steps = np.zeros(B, int)
+        self.max_steps = np.array([s.max_steps for s in scenes])
+        self.halted = np.zeros(B, bool)  # stopped by numerics.max_steps before t_end
+        self.over_budget = np.zeros(B, int)  # consecutive steps whose size projects past max_steps
         self.rejected = np.zeros(B, int)
         self.history = []  # (t, moving mass fraction) of every scene after every step: ``settling``
         rows = max(1, BLOCK_CELLS // self.grid.cells)
@@ -103,10 +148,23 @@ class _Run:
         """The KT tendencies of the scenes ``rows`` (with their ``grid``) at state (q₁, m, q₃) and times t."""
         source = None
         if self.source is not None:
-            parts = zip(*(self.source(grid.nu, float(tb)) for tb in t))
+            parts = zip(*(self._source_terms(grid.nu, float(tb), rows) for tb in t))
             source = tuple(np.asarray(x, float).reshape(q1.shape) for x in parts)
         return tendencies(q1, m, grid, self.numerics, self.q1_tol[rows], source, q3,
                           None if self.eta is None else self.eta[rows])
+
+    def _source_terms(self, nu, t, rows):
+        """``source(nu, t)``: (s₁, s₂), or (s₁, s₂, s₃) when the scenes of ``rows`` are mixtures."""
+        terms = self.source(nu, t)
+        mixtures = all(s.mixture is not None for s in self.scenes[rows])
+        allowed = (2, 3) if mixtures else (2,)
+        if not isinstance(terms, (tuple, list)) or len(terms) not in allowed:
+            got = f"{len(terms)} items" if isinstance(terms, (tuple, list)) else f"a {type(terms).__name__}"
+            shape = "(s1, s2) or (s1, s2, s3)" if mixtures else "(s1, s2)"
+            extra = " (s3, the small grains' source, needs every scene to be a [mixture] scene)" \
+                if not mixtures and isinstance(terms, (tuple, list)) and len(terms) == 3 else ""
+            raise ValueError(f"source(nu, t) must return a tuple {shape} (got {got}){extra}")
+        return terms
 
     def _tendencies(self, q1, m, t, q3=None):
         if len(self.blocks) == 1:
@@ -118,14 +176,18 @@ class _Run:
     def run(self):
         tend = self._shed()
         self._record(tend)
+        self._stop(self.active & self._at_rest(tend))
+        self._refuse_beyond_budget(tend)
         self._remember()
         while self.active.any():
             self._stop(self.active & self._at_rest(tend))
             if not self.active.any():
                 break
+            t_before = self.t.copy()
             self._step(tend, self._step_size(tend))
             tend = self._shed()
             self._record(tend)
+            self._halt(self.active & ((self.steps >= self.max_steps) | self._collapsed(self.t - t_before)))
             self._remember()
             if self.progress is not None:
                 ends = np.array([s.t_end for s in self.scenes])
@@ -179,6 +241,17 @@ class _Run:
             raise FloatingPointError(f"scene {b}: the step size collapsed at t = {self.t[b]:.6g} (local speed "
                                      f"{speed[b]:.3g}); the state is leaving the model's range")
 
+    def _refuse_drained(self, rows, q1, tau):
+        """h ≥ 0 always: the scheme keeps q₁ ≥ 0 under its CFL bound, but a ``source`` can drain
+        more than a cell holds. Refuse that step rather than clamp mass away unaccounted."""
+        drained = q1 < 0.0
+        if drained.any():
+            r, j = (int(i[0]) for i in np.nonzero(drained))
+            b = np.arange(len(self.scenes))[rows][r]
+            raise ValueError(f"source: in scene {b} at t = {self.t[b]:.6g} (step {tau[r]:.3g}) the source drains "
+                             f"more mass than the cell at nu = {self.grid.nu[j]:.6g} holds (q1 would be "
+                             f"{q1[r, j]:.3g} < 0); a drain s1 must vanish where h does, e.g. s1 = -rate * q1")
+
     def _shed(self):
         """Shed the cells of the active scenes that lost contact (ψ ≥ 0, ``shedding``); return the
         tendencies of the state after it (those whose ψ decided it, if nothing was shed)."""
@@ -230,6 +303,8 @@ class _Run:
             q1_euler = q1 + tau_col * tend.L1
             m_euler = clamp(m + tau_col * tend.R, tau_col * tend.friction)
             q1 = q1_euler if a == 0.0 else a * q1_0 + (1.0 - a) * q1_euler
+            if self.source is not None:
+                self._refuse_drained(rows, q1, tau)
             # The cells friction stopped in this stage are 0 (``clamp``) and stay so; a first stage
             # (a = 0) is its Euler step.
             m = m_euler if a == 0.0 else np.where(m_euler == 0.0, 0.0, a * m_0 + (1.0 - a) * m_euler)
@@ -265,6 +340,48 @@ class _Run:
                 self.snapshots[b].append((time, self.q1[b].copy(), self.m[b].copy(), self._q3(b)))
             self.next_out[b] = len(self.times[b])
 
+    def _refuse_beyond_budget(self, tend):
+        """The work a run will take, estimated before it starts: the CFL step of the initial state
+        against t_end (plus one step per output time). Past ``numerics.max_steps`` it is refused,
+        rather than left to run for hours (μ_E = 1e-3: Δt ≈ 6e-8)."""
+        speed = tend.speed[:, 0]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            tau = np.where(speed > 0.0, self.cfl * self.grid.dnu / speed, np.inf)
+        for b in np.nonzero(self.active & np.isfinite(speed))[0]:
+            scene = self.scenes[b]
+            estimate = (scene.t_end - self.t[b]) / tau[b] + len(self.times[b])
+            if estimate > scene.max_steps:
+                raise SceneError(f"numerics.max_steps = {scene.max_steps}: scene {b} would take about {estimate:.3g} "
+                                 f"steps (its first CFL step is {tau[b]:.3g} against numerics.t_end = {scene.t_end:g}); "
+                                 "shorten t_end, or raise numerics.max_steps to run it anyway")
+
+    def _collapsed(self, tau):
+        """The step-collapse guard: a step size that, held to t_end, would take the run past
+        ``numerics.max_steps``, for COLLAPSE_STEPS steps in a row. A stiff moment passes in a few
+        steps; a collapse (a near-empty cell's spurious speed) does not, and is stopped when it
+        starts instead of after max_steps tiny steps."""
+        ends = np.array([s.t_end for s in self.scenes])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            projected = self.steps + np.where(tau > 0.0, (ends - self.t) / tau, np.inf)
+        over = self.active & (projected > self.max_steps)
+        self.over_budget = np.where(over, self.over_budget + 1, 0)
+        return self.over_budget >= COLLAPSE_STEPS
+
+    def _halt(self, mask):
+        """Scenes that reached ``numerics.max_steps`` before t_end stop cleanly: the current state
+        becomes their last snapshot (at the time reached), with stop_reason = "max_steps"."""
+        for b in np.nonzero(mask)[0]:
+            self.active[b] = False
+            self.halted[b] = True
+            self.t_final[b] = self.t[b]
+            if not self.snapshots[b] or self.snapshots[b][-1][0] < self.t[b]:
+                self.snapshots[b].append((float(self.t[b]), self.q1[b].copy(), self.m[b].copy(), self._q3(b)))
+            why = f"after numerics.max_steps = {self.max_steps[b]} steps" if self.steps[b] >= self.max_steps[b] else \
+                (f"after {self.steps[b]} steps: its step size collapsed (the last {COLLAPSE_STEPS} would each take it "
+                 f"past numerics.max_steps = {self.max_steps[b]} before t_end)")
+            warnings.warn(f"scene {b}: stopped {why} at t = {self.t[b]:.6g} < t_end = {self.scenes[b].t_end:g} "
+                          "(stop_reason = \"max_steps\")", RuntimeWarning, stacklevel=4)
+
     def _q3(self, b):
         return None if self.q3 is None else self.q3[b].copy()
 
@@ -290,8 +407,15 @@ class _Run:
             "moving_fraction": moving / mass_final if mass_final > 0 else 0.0,
             "steps": int(self.steps[b]), "H_max": float(H[-1, j]), "nu_H_max": float(grid.nu[j]),
             "mass_shed_prograde": ledger.total(+1), "mass_shed_retrograde": ledger.total(-1),
+            "mass_shed_at_rest": ledger.total(0),  # ū₂ = 0 when it left; the three sum to mass_shed
             "rejected_steps": int(self.rejected[b]),
-            "stop_reason": "rest" if self.stopped[b] and self.t_final[b] < scene.t_end else "t_end",
+            "stop_reason": "max_steps" if self.halted[b] else
+            "rest" if self.stopped[b] and self.t_final[b] < scene.t_end else "t_end",
+            # A run that stops at rest before t_end copies its rest state into the snapshots it has
+            # not reached: t_rest is when it came to rest (None otherwise), the snapshots at
+            # t > t_rest are that state.
+            "t_rest": float(self.t_final[b]) if self.stopped[b] and self.t_final[b] < scene.t_end else None,
+            "rest_snapshots": int(np.sum(t > self.t_final[b])) if self.stopped[b] else 0,
             **_yield_summary(admissibility(scene, self.q1[b], self.m[b], float(self.q1_tol[b, 0]))),
         }
         history = self._history(b)

@@ -144,12 +144,24 @@ def test_a_non_utf8_scene_file_is_refused_with_exit_2(tmp_path, capsys):
     _one_line(capsys, 2, ["equipotential", str(path), "--out", str(tmp_path / "out")], "UTF-8")
 
 
-def test_a_run_the_solver_cannot_follow_exits_1_saying_what_to_change(tmp_path, capsys):
-    """μ_E = 1e-6 at ω = 0: the step-size guard stops it (FloatingPointError) at t ≈ 1e-14."""
+def test_a_run_beyond_the_work_budget_is_refused_with_exit_2(tmp_path, capsys):
+    """μ_E = 1e-6 at ω = 0: the first CFL step against t_end is millions of steps (numerics.max_steps)."""
     path = tmp_path / "needle.toml"
     path.write_text(SCENE.replace("mu_e = 0.4", "mu_e = 1e-6").replace("omega = 0.34", "omega = 0.0"))
-    _one_line(capsys, 1, ["run", str(path), "--out", str(tmp_path / "out")], "change the scene")
+    _one_line(capsys, 2, ["run", str(path), "--out", str(tmp_path / "out")], "numerics.max_steps")
     assert list(tmp_path.iterdir()) == [path]
+
+
+def test_a_run_the_solver_cannot_follow_exits_1_saying_what_to_change(scene_file, tmp_path, capsys, monkeypatch):
+    """The step-collapse guard's FloatingPointError (a state leaving the model's range) is a runtime failure."""
+    from regolith_ref import solver
+
+    def collapsing(*args, **kwargs):
+        raise FloatingPointError("scene 0: the step size collapsed at t = 1e-14")
+
+    monkeypatch.setattr(solver, "solve", collapsing)
+    _one_line(capsys, 1, ["run", str(scene_file), "--out", str(tmp_path / "out")], "change the scene")
+    assert not (tmp_path / "out").exists()
 
 
 def _start(tmp_path, *argv):
@@ -167,7 +179,7 @@ def _wait_for(condition, process, timeout=30.0):
 
 
 # Frictionless and long: still flowing when the signal arrives.
-ENDLESS = SCENE.replace("delta_deg = 10.0", "delta_deg = 0.0").replace("t_end = 5.0", "t_end = 1e6")
+ENDLESS = SCENE.replace("delta_deg = 10.0", "delta_deg = 0.0").replace("t_end = 5.0", "t_end = 1e6\nmax_steps = 1000000000000")
 
 
 @pytest.mark.parametrize("signum,status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])

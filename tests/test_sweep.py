@@ -251,7 +251,7 @@ def test_a_non_utf8_sweep_file_is_refused_with_exit_2(tmp_path, capsys):
 ENDLESS = SWEEP.replace('plot = ["shed_fraction", "H_max"]\n', "").replace(
     '"rotation.omega" = [0.95, 1.1, 1.2]\n"numerics.cells" = [32, 48]',
     '"numerics.t_end" = [0.5, 1e6, 0.6, 1e6]').replace("omega = 1.0", "omega = 0.34").replace(
-    "delta_deg = 10.0", "delta_deg = 0.0")
+    "delta_deg = 10.0", "delta_deg = 0.0").replace("[base.numerics]", "[base.numerics]\nmax_steps = 1000000000000")
 
 
 def _alive(pid):

@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "static_homogeneous", "static_forcing", "static_depth_parts", "yield_drive", "coulomb_limit_forcing", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "vertical_extent"]
+__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "static_homogeneous", "static_forcing", "static_depth_parts", "yield_drive", "coulomb_limit_forcing", "equipotential_axis_parts", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "vertical_extent"]
 
 
 def velocity_from_state(q1, q2, g, epsilon, omega):
@@ -214,6 +214,19 @@ def coulomb_limit_forcing(nu, mu_e, omega, epsilon, k, tan_delta, s, A1, A2, ome
     _x7 = numpy.cos(nu)
     _x8 = A1*_x7**2 + A2*_x4 - _x6
     return _x0*numpy.sqrt(_x1)*numpy.sqrt(_x2)*_x5**(-1/4*_x0*(1 - 2*k))*numpy.sqrt(_x8)*(s*tan_delta + _x3*_x7*(-_x6 + omega_th_sq)/(_x1*_x2*_x8))/(_x5**(1/4)*epsilon)
+
+
+def equipotential_axis_parts(nu, mu_e, omega, epsilon, A1, A2_minus_A1, omega_th_sq):
+    """(R, Q) with h_eq = h₀R + Q, h₀ the depth at ν = 0: R = W/W(0), Q = P(1 − R) without cancellation, (4.4).
+
+    Operations: 21.
+    """
+    _x0 = omega**2
+    _x1 = A1 - _x0
+    _x2 = numpy.sin(nu)**2
+    _x3 = A2_minus_A1*_x2
+    _x4 = 1/numpy.sqrt(1 + _x3/_x1)
+    return (_x4, _x2*(-_x0 + omega_th_sq)/(epsilon*(_x1 + _x3)*(_x4 + 1)*numpy.sinh(mu_e)*numpy.cosh(mu_e)))
 
 
 def equipotential_constant(h, W, P):

@@ -44,7 +44,7 @@ def test_mass_is_conserved_or_ledgered_and_depth_stays_nonnegative(scene):
     if not scene.shedding:
         assert s["mass_shed"] == 0.0 and r.shed["shed_mass"].size == 0
     assert s["mass_shed"] == pytest.approx(float(np.sum(r.shed["shed_mass"])), abs=0)
-    assert s["mass_shed_prograde"] + s["mass_shed_retrograde"] <= s["mass_shed"] * (1 + 1e-12) + 1e-300
+    assert s["mass_shed_prograde"] + s["mass_shed_retrograde"] + s["mass_shed_at_rest"] == s["mass_shed"]
 
 
 @settings(max_examples=8)
@@ -140,7 +140,7 @@ def test_figure_10_near_frictionless_layer_approaches_the_equipotential(omega):
 
 def test_physics_switches_enter_as_zero_coefficients():
     """Each switch removes its own coefficients only: Coriolis ω, curvature α and β, pressure k."""
-    base = Scene(omega=0.6, delta_deg=5.0, cells=16)
+    base = Scene(omega=0.6, delta_deg=5.0, cells=32)
     on = build_grid([base])
     for name, fields in (("coriolis", ("omega",)), ("curvature", ("alpha_g2", "alpha_g2_face", "c_beta")),
                          ("pressure", ("k_active", "k_passive", "c_beta_p"))):

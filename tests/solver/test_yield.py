@@ -36,8 +36,9 @@ def dam_break(cells, times):
     return solve(scene, initial_state=(H / geometry.sqrt_g(nu, MU_E), np.zeros(cells)))
 
 
-def front_travel(r, i):
-    """How far (rad) beyond the dam's edge the last cell with H > 1e-4 H₀ reaches, at snapshot i."""
+def front_travel(r, t):
+    """How far (rad) beyond the dam's edge the last cell with H > 1e-4 H₀ reaches, at time t."""
+    i = int(np.nonzero(r.t == t)[0][0])
     wet = np.nonzero((r.H[i] > 1e-4 * H0) & (r.nu > math.pi / 2))[0]
     return r.nu[wet.max()] + math.pi / r.nu.size - EDGE
 
@@ -57,7 +58,7 @@ def test_the_flat_bed_limit_is_a_flat_bed():
 def test_a_frictional_dam_at_rest_breaks_and_stops():
     r = dam_break(1024, [0.5 * T_STOP])
     s = r.summary
-    assert s["steps"] > 0 and front_travel(r, 0) > 0.5 * exact_travel(0.5 * T_STOP)
+    assert s["steps"] > 0 and front_travel(r, 0.5 * T_STOP) > 0.5 * exact_travel(0.5 * T_STOP)
     assert s["stopped"] and s["admissible"] and 0.7 * T_STOP < s["t_final"]
     assert abs(s["mass_final"] - s["mass_initial"]) <= 1e-14 * s["mass_initial"]
 
@@ -69,7 +70,7 @@ def test_the_dam_break_front_converges_to_mangeneys():
     errors, rest = [], []
     for cells in (512, 1024, 2048):
         r = dam_break(cells, [0.5 * T_STOP, T_STOP])
-        errors.append([1 - front_travel(r, i) / exact_travel(t) for i, t in enumerate(r.t[:2])])
+        errors.append([1 - front_travel(r, t) / exact_travel(t) for t in (0.5 * T_STOP, T_STOP)])
         rest.append(r.summary["t_final"] / T_STOP)
     errors = np.array(errors)
     assert np.all(errors > 0.0) and np.all(errors[1:] < errors[:-1]), errors
