@@ -27,6 +27,7 @@ from regolith_ref import Scene, solve, solver  # noqa: E402
 from regolith_ref.settling import settling_time  # noqa: E402
 
 THRESHOLDS = (1e-1, 3e-2, 1e-2, 1e-3, 1e-4)
+CONVERGED = 0.02  # a time that moves less than this from N to 2N is read as converged
 
 
 def run(cells, dry_fraction=None):
@@ -80,9 +81,14 @@ def main():
         print(line, flush=True)
     fine, finer = resolutions[-2], resolutions[-1]
     lines += ["", f"Relative change of each time from N = {fine} to {finer}:", ""]
+    converged = []
     for theta, a, b in zip(THRESHOLDS, table[fine], table[finer]):
         text = "—" if a is None or b is None else f"{100 * spread(a, b):.1f} %"
         lines.append(f"- θ = {theta:g}: {text}")
+        if a is not None and b is not None and spread(a, b) < CONVERGED:
+            converged.append(f"θ = {theta:g}: t = {b:.2f}")
+    lines += ["", f"Converged (change below {100 * CONVERGED:g} %): " + ("; ".join(converged) or "none") + ". "
+              "The summary's `t_settle_1e-2` is the reported time to rest.", ""]
     lines += ["", "## Against the dry tolerance (N = 1024)", "",
               "The dry tolerance q₁,tol = DRY_FRACTION × the mean initial q₁ (regolith_ref/solver.py, 1e-6): "
               "thinner cells carry no momentum.", "", header.format("DRY_FRACTION"), rule]
