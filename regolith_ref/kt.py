@@ -99,6 +99,22 @@ def _earth_pressure(grid, du):
     return np.where(du >= 0.0, grid.k_active, grid.k_passive)
 
 
+def stretching(u, moving):
+    """Δν × ∂ū₂/∂ν of the moving layer at every cell and face, for the choice of k (2.38).
+
+    Only differences between two moving cells (m ≠ 0) count: a dry or resting neighbour has ū₂ = 0
+    but is not part of the flow, and against it a spreading front would read as compressed (k_pass)
+    and a layer held at rest as stretched or compressed by round-off. A cell sums the one-sided
+    differences it has with moving neighbours (0 if none: at rest ∂ū₂/∂ν = 0, k_act); a face between
+    two moving cells takes their difference, a face beside a non-moving cell the moving side's own."""
+    fore = ahead(u) - u
+    fore_moving = moving & ahead(moving)
+    ahead_term = np.where(fore_moving, fore, 0.0)
+    cell = ahead_term + behind(ahead_term)  # behind(ahead_term): u_j − u_{j−1} where both move
+    face = np.where(fore_moving, fore, np.where(moving, cell, ahead(cell)))
+    return cell, face
+
+
 def _reconstruct(q1, m, u, grid, numerics, q1_tol):
     """(q₁, m) at both sides of every face, (side, B, N) each, and the well-balanced option's
     (C, balanced cells, speed factor) or None. q₁ with the second variable in one (variable, side,
@@ -146,14 +162,14 @@ def holding_ratio(q1, m, grid, q1_tol):
 
 
 def _cell_terms(q1, m, grid, q1_tol):
-    """(ū₂, ū₂ of the next cell, ψ, S, f, k) of every cell: velocity, (2.33b), the sources of
+    """(ū₂, the faces' Δν ∂ū₂/∂ν, ψ, S, f, k) of every cell: velocity, (2.33b), the sources of
     (4.3) but friction, the friction bound and the earth-pressure factor (2.38)."""
     u, v = balance.cell_velocity(q1, m, grid.inv_sqrt_g, q1_tol)
-    u_ahead = ahead(u)
-    k = _earth_pressure(grid, u_ahead - behind(u))
+    du_cell, du_face = stretching(u, m != 0.0)
+    k = _earth_pressure(grid, du_cell)
     psi, S, friction = balance.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
                                           grid.c_beta_p, grid.epsilon, grid.omega, k, grid.tan_delta)
-    return u, u_ahead, psi, S, friction, k
+    return u, du_face, psi, S, friction, k
 
 
 def _resting_faces(fluxes, sides, p, rest, rest_r, dry, holds):
@@ -188,7 +204,7 @@ def _resting_faces(fluxes, sides, p, rest, rest_r, dry, holds):
     return H1, np.where(closed, p[0], H2), np.where(closed, p[1], H2), H3
 
 
-def _face_fluxes(q1, m, u, u_ahead, rest, grid, numerics, q1_tol, q3, eta, cell):
+def _face_fluxes(q1, m, u, du_face, rest, grid, numerics, q1_tol, q3, eta, cell):
     """KT face fluxes (H₁, H₂ out of j, H₂ into j + 1, H₃ or None), the faces' local speeds a and
     the well-balanced option's state (``_reconstruct``); ``cell`` = (ψ, S, f, k) of the cells, for
     the faces friction holds. Its own function so that the face arrays are freed before the cell
@@ -200,7 +216,7 @@ def _face_fluxes(q1, m, u, u_ahead, rest, grid, numerics, q1_tol, q3, eta, cell)
         rest_r = ahead(rest)
         if limiter == "none":  # a limited slope is 0 beside a resting neighbour: the faces are at rest already
             m_f = np.where(rest & rest_r, 0.0, m_f)
-    k_face = _earth_pressure(grid, u_ahead - u)
+    k_face = _earth_pressure(grid, du_face)
     v_f, m_f, f1, f2, p, a_f = balance.face_state(q1_f, m_f, grid.inv_g_face, grid.alpha_g2_face, grid.sqrt_g_b1_face,
                                                   grid.c_p_face, grid.epsilon, grid.omega, k_face, q1_tol)
     a = np.maximum(a_f[0], a_f[1])
@@ -232,8 +248,8 @@ def _face_fluxes(q1, m, u, u_ahead, rest, grid, numerics, q1_tol, q3, eta, cell)
 def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
     """The semi-discrete right-hand sides at (q₁, m), and of q₃ (5.6) for a mixture with
     profile parameter ``eta``; ``source`` = (s₁, s₂[, s₃]) added to (4.2)–(4.3)[, (5.6)]."""
-    u, u_ahead, psi, S, friction, k_cell = _cell_terms(q1, m, grid, q1_tol)
-    (H1, H2_out, H2_in, H3), a, equilibrium = _face_fluxes(q1, m, u, u_ahead, m == 0.0, grid, numerics, q1_tol,
+    u, du_face, psi, S, friction, k_cell = _cell_terms(q1, m, grid, q1_tol)
+    (H1, H2_out, H2_in, H3), a, equilibrium = _face_fluxes(q1, m, u, du_face, m == 0.0, grid, numerics, q1_tol,
                                                           q3, eta, (psi, S, friction, k_cell))
     # Δt still respects the closed faces' speeds: a resting layer may yield within the step.
     speed = np.maximum.reduce(a, axis=-1, keepdims=True)

@@ -33,3 +33,17 @@ def test_limited_faces_of_a_nonnegative_layer_are_nonnegative(q1, numerics):
     """KT 2000, §3: a slope limited to ≤ 2 × each one-sided difference keeps q₁ ± ½Δ ≥ 0, in
     floating point too (kt.tendencies clips q₁'s faces only for the unlimited reconstruction)."""
     assert np.all(kt.faces(q1, *numerics) >= 0.0)
+
+
+def test_earth_pressure_reads_thestretching_of_the_moving_layer_only():
+    """(2.38): k from ∂ū₂/∂ν of the flow. A front cell beside a dry or resting one (ū₂ = 0) is not
+    compressed by it, and a resting cell, whatever its neighbours do, has ∂ū₂/∂ν = 0 (k_act)."""
+    from regolith_ref.kt import stretching
+
+    u = np.array([[0.0, 1.0, 2.0, 3.0, 0.0, 0.0]])  # a spreading front: cells 1–3 move, 4–5 rest
+    moving = u != 0.0
+    cell, face = stretching(u, moving)
+    assert np.all(cell[0, 1:4] > 0.0) and np.all(cell[0, [0, 4, 5]] == 0.0)
+    assert face[0, 3] > 0.0  # the front face takes the moving side's own stretching, not 0 − 3
+    assert face[0, 0] > 0.0  # likewise behind the layer
+    assert face[0, 4] == 0.0  # between two resting cells
