@@ -22,7 +22,7 @@ import shutil
 import socket
 import tempfile
 
-from regolith_ref.result import SUMMARY_KEYS, UMASK, _atomic_write
+from regolith_ref.result import PLOTTABLE_KEYS, UMASK, _atomic_write
 
 MARKER = ".regolith-output"
 FORMAT = 1
@@ -30,7 +30,7 @@ FORMAT = 1
 WRITES = {
     "run": {"result.npz", "summary.json", "deposit.png", "mixture.png"},
     "equipotential": {"equipotential.npz"},
-    "sweep": {"grid.json", "points", "sweep.csv", "sweep.json", *(f"{key}.png" for key in SUMMARY_KEYS)},
+    "sweep": {"grid.json", "points", "sweep.csv", "sweep.json", *(f"{key}.png" for key in PLOTTABLE_KEYS)},
 }
 
 

@@ -8,8 +8,49 @@ import tempfile
 
 import numpy as np
 
+# Every key of a run's summary.json with its meaning: the one place they are listed (non-dimensional
+# units of §2.4: lengths in a, times in √(a/b), masses as Σ q₁ Δν; ν in radians).
+SUMMARY = {
+    "mass_initial": "mass of the initial layer, Σ q₁ Δν",
+    "mass_final": "mass on the body at the last snapshot",
+    "mass_shed": "mass shed (ψ ≥ 0, §3.1) over the run: mass_initial = mass_final + mass_shed to round-off",
+    "shed_fraction": "mass_shed / mass_initial",
+    "t_final": "time the run ended: t_end, the time it came to rest, or where it was halted",
+    "stopped": "true when every cell was at rest and held by friction at t_final (a fixed point)",
+    "moving_fraction": "mass in moving cells (m ≠ 0) over mass_final, at the last snapshot",
+    "steps": "accepted time steps",
+    "H_max": "largest vertical extent H = √g h at the last snapshot",
+    "nu_H_max": "ν of H_max",
+    "mass_shed_prograde": "mass shed moving towards +ν (ū₂ > 0)",
+    "mass_shed_retrograde": "mass shed moving towards −ν (ū₂ < 0)",
+    "mass_shed_at_rest": "mass shed at ū₂ = 0 (above ω_sh); the three buckets sum to mass_shed",
+    "rejected_steps": "steps redone with a smaller Δt because a stage broke τa ≤ Δν/2",
+    "stop_reason": '"rest", "t_end" or "max_steps" (numerics.max_steps or the step-collapse guard)',
+    "t_rest": "when the run came to rest before t_end, else null; later snapshots are that state",
+    "rest_snapshots": "how many snapshots are copies of the rest state (t > t_rest)",
+    "yield_ratio_max": "largest |drive|/friction bound over the resting faces of the last state, the solver's "
+                       "criterion (regolith_ref.admissibility); null where δ = 0 leaves no bound",
+    "yield_ratio_profile_max": "the same by the yield criterion (3.6) evaluated on the profile",
+    "admissible": "friction holds every resting face of the last state (within the stated tolerance)",
+    "t_settle_1e-2": "time after which at most 1 % of the mass moves (regolith_ref.settling): the time to rest",
+    "t_settle_1e-3": "the same for 0.1 %",
+}
+# A binary mixture's summary adds these (§5).
+MIXTURE_SUMMARY = {
+    "mass_small_initial": "small-grain mass of the initial layer, Σ q₃ Δν",
+    "mass_big_initial": "big-grain mass of the initial layer",
+    "mass_small_final": "small-grain mass at the last snapshot",
+    "mass_big_final": "big-grain mass at the last snapshot",
+    "mass_shed_small": "small-grain mass shed",
+    "mass_shed_big": "big-grain mass shed",
+    "shed_fraction_small": "mass_shed_small / mass_small_initial",
+    "shed_fraction_big": "mass_shed_big / mass_big_initial",
+}
+# The first columns of a sweep's table, in this order (a contract of sweep.csv).
 SUMMARY_KEYS = ("mass_initial", "mass_final", "mass_shed", "shed_fraction", "t_final", "stopped",
                 "moving_fraction", "steps", "H_max", "nu_H_max")
+# What a sweep may plot: every numeric key.
+PLOTTABLE_KEYS = tuple(k for k in {**SUMMARY, **MIXTURE_SUMMARY} if k not in ("stop_reason",))
 
 
 @dataclass(frozen=True)

@@ -4,7 +4,7 @@ The sweep file (TOML)::
 
     base = "../scenes/fig12a.toml"       # a scene file, relative to the sweep file, or an
                                          # inline scene: [base.body], [base.rotation], ...
-    plot = ["shed_fraction", "H_max"]    # optional: keys of result.SUMMARY_KEYS to plot
+    plot = ["shed_fraction", "H_max"]    # optional: keys of result.PLOTTABLE_KEYS to plot
     [sweep]                              # scene keys TABLE.KEY, each a non-empty list
     "rotation.omega" = [0.9, 1.0, 1.1]
     "regolith.delta_deg" = [10.0, 20.0]
@@ -49,7 +49,7 @@ import pathlib
 import tomllib
 
 from regolith_ref import output
-from regolith_ref.result import SUMMARY_KEYS, _atomic_write
+from regolith_ref.result import PLOTTABLE_KEYS, SUMMARY_KEYS, _atomic_write
 from regolith_ref.scene import Scene, SceneError
 from regolith_ref.solver import solve
 
@@ -100,10 +100,10 @@ class Sweep:
         axes = _axes(mapping.get("sweep"))
         plot = mapping.get("plot", [])
         if not isinstance(plot, list) or not all(isinstance(k, str) for k in plot):
-            raise SweepError(f"plot must be a list of summary keys from {', '.join(SUMMARY_KEYS)} (got {plot!r})")
+            raise SweepError(f"plot must be a list of summary keys from {', '.join(PLOTTABLE_KEYS)} (got {plot!r})")
         for key in plot:
-            if key not in SUMMARY_KEYS:
-                raise SweepError(f"plot key {key!r} is not a summary key: allowed are {', '.join(SUMMARY_KEYS)}")
+            if key not in PLOTTABLE_KEYS:
+                raise SweepError(f"plot key {key!r} is not a summary key: allowed are {', '.join(PLOTTABLE_KEYS)}")
         keys = tuple(axes)
         combos = list(itertools.product(*axes.values()))
         width = max(4, len(str(len(combos) - 1)))

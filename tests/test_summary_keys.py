@@ -1,0 +1,29 @@
+"""The summary keys are listed once (regolith_ref.result.SUMMARY, MIXTURE_SUMMARY), completely, with
+their meanings, and the README lists every one: they are part of the result format ports write."""
+
+import pathlib
+
+from regolith_ref import Scene, solve
+from regolith_ref.result import MIXTURE_SUMMARY, PLOTTABLE_KEYS, SUMMARY, SUMMARY_KEYS
+from regolith_ref.scene import Mixture
+
+README = (pathlib.Path(__file__).resolve().parent.parent / "README.md").read_text()
+
+
+def test_a_run_gives_exactly_the_listed_keys():
+    assert set(solve(Scene(cells=32, t_end=0.5)).summary) == set(SUMMARY)
+
+
+def test_a_mixture_run_adds_exactly_the_listed_mixture_keys():
+    s = Scene(cells=32, t_end=0.5, mixture=Mixture(small_fraction=0.5, eta=0.5))
+    assert set(solve(s).summary) == set(SUMMARY) | set(MIXTURE_SUMMARY)
+
+
+def test_the_sweep_columns_and_plots_come_from_the_same_list():
+    assert set(SUMMARY_KEYS) <= set(SUMMARY) and set(PLOTTABLE_KEYS) == (set(SUMMARY) | set(MIXTURE_SUMMARY)) - {
+        "stop_reason"}
+
+
+def test_the_readme_names_every_summary_key():
+    missing = [key for key in {**SUMMARY, **MIXTURE_SUMMARY} if f"`{key}`" not in README]
+    assert not missing, missing
