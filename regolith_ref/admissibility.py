@@ -19,7 +19,8 @@ import numpy as np
 from regolith_ref._generated import balance
 from regolith_ref.body import Body
 from regolith_ref.grid import at_omega_th, build_grid
-from regolith_ref.kt import ahead, holding_ratio
+from regolith_ref.kt import holding_ratio
+from regolith_ref.stencils import ahead
 
 # The discrete ratio of a state the solver holds is ≤ 1 up to rounding. The continuum reading
 # differences cell averages: on a smooth profile that is O(Δν²) (tests/test_admissibility.py), at

@@ -20,7 +20,7 @@ option is for near-equilibrium studies (the lake at rest, figure 10), not for ge
 import numpy as np
 
 from regolith_ref._generated import balance
-from regolith_ref.kt import ahead, behind, slopes
+from regolith_ref.stencils import ahead, behind, slopes
 
 # The largest face-mean excess (q₁⁺ + q₁⁻)/(2q₁) a balanced cell may have: the step answers to it,
 # so it bounds how much a shoreline cell can shorten Δt; beyond it the cell falls back.

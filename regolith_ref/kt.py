@@ -34,8 +34,9 @@ from typing import NamedTuple
 
 import numpy as np
 
-from regolith_ref import mixture
+from regolith_ref import balanced, mixture
 from regolith_ref._generated import balance
+from regolith_ref.stencils import ahead, behind, central_flux, faces, slopes
 
 
 class Tendencies(NamedTuple):
@@ -46,52 +47,6 @@ class Tendencies(NamedTuple):
     u: np.ndarray  # cell velocity ū₂
     psi: np.ndarray  # cell ψ
     L3: np.ndarray | None = None  # dq₃/dt of a mixture
-
-
-def _minmod3(a, b, c):
-    """minmod(a, b, c): the smallest in magnitude if all share a sign, else 0 (min/max form)."""
-    return np.maximum(np.minimum(np.minimum(a, b), c), 0.0) + np.minimum(np.maximum(np.maximum(a, b), c), 0.0)
-
-
-def _minmod2(a, b):
-    """minmod(a, b), which is minmod(a, (a + b)/2, b) bit for bit: the rounded mean lies between a and b."""
-    return np.maximum(np.minimum(a, b), 0.0) + np.minimum(np.maximum(a, b), 0.0)
-
-
-def ahead(x):
-    """x_{j+1} on the periodic grid (np.roll's result at a fraction of its call cost)."""
-    return np.concatenate((x[..., 1:], x[..., :1]), axis=-1)
-
-
-def behind(x):
-    """x_{j−1} on the periodic grid."""
-    return np.concatenate((x[..., -1:], x[..., :-1]), axis=-1)
-
-
-def slopes(q, limiter, theta):
-    """Δν × the slope of q in each cell: generalised minmod(θ) (KT 2000, (2.10)), the
-    monotonised-central limiter (van Leer 1977; θ = 2 of the same family) or central (unlimited)."""
-    back = q - behind(q)
-    fore = ahead(back)
-    if limiter == "none":
-        return 0.5 * (back + fore)
-    if limiter == "mc":
-        theta = 2.0
-    if theta == 1.0:
-        return _minmod2(back, fore)
-    return _minmod3(theta * back, 0.5 * (back + fore), theta * fore)
-
-
-def faces(w, limiter, theta):
-    """The limited reconstructions of w at every face j + ½: (from the left cell, from the right cell),
-    stacked on a new axis after the first (each variable of a stacked w keeps its own pair)."""
-    half = 0.5 * slopes(w, limiter, theta)
-    return np.stack((w + half, ahead(w - half)), axis=1 if w.ndim == 3 else 0)
-
-
-def central_flux(f_l, f_r, w_l, w_r, a):
-    """The KT (2000, (4.4)) face flux ½[F(q⁻) + F(q⁺)] − ½ a (w⁺ − w⁻) of any system."""
-    return 0.5 * (f_l + f_r) - 0.5 * a * (w_r - w_l)
 
 
 def _earth_pressure(grid, du):
@@ -121,8 +76,6 @@ def _reconstruct(q1, m, u, grid, numerics, q1_tol):
     B, N) array: one operation per step for both."""
     limiter, theta, variables = numerics
     if variables == "equilibrium":
-        from regolith_ref import balanced  # the well-balanced option imports this module
-
         plus, minus, C, balanced_cells, excess = balanced.face_masses(q1, grid, limiter, theta, q1_tol)
         return np.maximum(np.stack((plus, ahead(minus))), 0.0), faces(m, limiter, theta), (C, balanced_cells, excess)
     if variables == "velocity":
@@ -236,8 +189,6 @@ def _face_fluxes(q1, m, u, du_face, rest, grid, numerics, q1_tol, q3, eta, cell)
         dry = q1 < q1_tol
         holds = holding_faces(q1, *cell, grid)
         if equilibrium is not None:  # a discrete equipotential holds by its balance, not by friction
-            from regolith_ref import balanced
-
             holds |= balanced.level_faces(equilibrium[0], equilibrium[1], dry)
         H1, H2_out, H2_in, H3 = _resting_faces(fluxes, sides, p, rest, rest_r, dry, holds)
     else:
@@ -254,8 +205,6 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
     # Δt still respects the closed faces' speeds: a resting layer may yield within the step.
     speed = np.maximum.reduce(a, axis=-1, keepdims=True)
     if equilibrium is not None:
-        from regolith_ref import balanced
-
         C, balanced_cells, excess = equilibrium
         speed = np.maximum(speed, np.max(excess * np.maximum(a, behind(a)), axis=-1, keepdims=True))
         D, S_rest = balanced.source_at_rest(q1, C, grid, q1_tol)

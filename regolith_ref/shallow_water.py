@@ -3,7 +3,7 @@
     h_t + (hu)_x = 0,   (hu)_t + (hu² + gh²/2)_x = 0      (derivation/shallow_water.py)
 
 A classical check of the scheme the granular solver uses: the same limited reconstruction
-(``kt.slopes``), the same central face flux (``kt.central_flux``, KT 2000, (4.4)) and the same SSP
+(``stencils.slopes``), the same central face flux (``stencils.central_flux``, KT 2000, (4.4)) and the same SSP
 Shu–Osher stages (``timestepping.SSP``), on a bounded interval with transmissive boundaries (two
 zero-gradient ghost cells at each end). Depth and discharge are reconstructed; the velocity at a
 face is desingularised and the discharge recomputed from it (Kurganov & Petrova 2007, (2.17)), so a
@@ -18,7 +18,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from regolith_ref._generated import shallow_water as sw
-from regolith_ref.kt import central_flux, slopes
+from regolith_ref.stencils import central_flux, slopes
 from regolith_ref.timestepping import POSITIVITY_CFL, SSP
 
 GHOSTS = 2  # the slope of the outermost wet cell needs a neighbour beyond the first ghost
