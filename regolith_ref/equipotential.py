@@ -17,7 +17,7 @@ from scipy.optimize import brentq
 
 from regolith_ref._generated import balance, geometry, statics
 from regolith_ref.body import Body
-from regolith_ref.grid import at_omega_th
+from regolith_ref.grid import at_omega_th, cell_centres
 from regolith_ref.initial import vertical_extent
 
 
@@ -92,11 +92,6 @@ def coulomb_limit(scene, nu_crest, h_crest, k=None):
     integral[before] = _integral_from(forcing(1.0), nu_crest, arc[before][::-1])[::-1]
     integral[after] = _integral_from(forcing(-1.0), nu_crest, arc[after])
     return np.maximum(balance.static_depth_parts(h_crest / W_crest, W, integral), 0.0)
-
-
-def cell_centres(cells):
-    """ν_j = (j + ½)Δν, Δν = 2π/N."""
-    return (np.arange(cells) + 0.5) * (2 * math.pi / cells)
 
 
 def _equipotential_from_axis(scene, body, nu, g, sqrt_g, dnu, mass):

@@ -15,6 +15,13 @@ from regolith_ref._generated import balance, geometry, statics
 from regolith_ref.body import Body
 
 
+# Dry tolerance as a fraction of the layer's scale (the mean initial q₁ of a scene; the deepest
+# initial water of the plain shallow-water core): thinner cells are dry, carry no momentum, and
+# their velocity is desingularised (Kurganov & Petrova 2007). 1e-6 is far below what a deposit plot
+# resolves, and stops films of it creeping forever (reports/settling.md measures its effect).
+DRY_FRACTION = 1e-6
+
+
 @dataclass(frozen=True)
 class Grid:
     cells: int
@@ -50,6 +57,11 @@ class Grid:
     eq_P: np.ndarray | None = None
 
 
+def cell_centres(cells):
+    """ν_j = (j + ½)Δν, Δν = 2π/N: the one place the cell centres are written."""
+    return (np.arange(cells) + 0.5) * (2.0 * math.pi / cells)
+
+
 def grid_rows(grid, rows):
     """The grid of the scenes ``rows`` (a slice) of a batch: every per-scene array sliced."""
     per_scene = {f.name: getattr(grid, f.name)[rows] for f in fields(grid)
@@ -65,11 +77,9 @@ def at_omega_th(body, omega):
 
 def build_grid(scenes):
     """The grid of a batch of scenes that share ``cells``."""
-    cells = scenes[0].cells
-    if any(s.cells != cells for s in scenes):
-        raise ValueError("a batch must share numerics.cells")
+    cells = scenes[0].cells  # a batch shares its cells (Scene.batch_key, checked by solve)
     dnu = 2.0 * math.pi / cells
-    nu = (np.arange(cells) + 0.5) * dnu
+    nu = cell_centres(cells)
     nu_face = (np.arange(cells) + 1.0) * dnu
     bodies = [Body(s.mu_e) for s in scenes]
 

@@ -13,6 +13,8 @@ import numpy as np
 import tomllib
 
 from regolith_ref.body import MU_E_MAX, MU_E_MIN
+from regolith_ref.grid import cell_centres
+from regolith_ref.initial import vertical_extent
 
 # The coarsest grid. Below it a wet/dry front is about one cell wide and the near-empty front
 # cell's KT face velocity (ū ≈ 40 at N = 16) collapses the time step: N = 16 takes Δt down to
@@ -105,6 +107,12 @@ class Scene:
         temporaries of building them: 10 arrays (13 for a mixture); tracemalloc measures a peak
         of 9.1 (12.1) at 8192 cells × 200 times (tests/solver/test_api.py)."""
         return _snapshot_bytes(self)
+
+    @property
+    def batch_key(self):
+        """What scenes advanced as one batch must share (``solve``, sweeps' chunks): the grid and
+        the numerics that fix the operator's arithmetic."""
+        return (self.cells, self.limiter, self.theta, self.integrator, self.variables)
 
     @property
     def times(self):
@@ -305,10 +313,7 @@ def _snapshot_bytes(scene):
 
 def _dune_reaches_a_cell(scene):
     """Whether the dune, sampled at the cell centres, holds any mass (a too-narrow one underflows)."""
-    from regolith_ref.initial import vertical_extent
-
-    nu = (np.arange(scene.cells) + 0.5) * (2 * math.pi / scene.cells)
-    return bool(np.any(vertical_extent(scene, nu) > 0.0))
+    return bool(np.any(vertical_extent(scene, cell_centres(scene.cells)) > 0.0))
 
 
 SCENE_FIELDS = tuple(f.name for f in fields(Scene))

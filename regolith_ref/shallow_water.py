@@ -19,10 +19,10 @@ from scipy.optimize import brentq
 
 from regolith_ref._generated import shallow_water as sw
 from regolith_ref.stencils import central_flux, slopes
+from regolith_ref.grid import DRY_FRACTION
 from regolith_ref.timestepping import POSITIVITY_CFL, SSP
 
 GHOSTS = 2  # the slope of the outermost wet cell needs a neighbour beyond the first ghost
-DRY_FRACTION = 1e-6  # h_tol relative to the deepest initial water: below it a cell carries no momentum
 
 
 @dataclass(frozen=True)

@@ -22,7 +22,7 @@ import warnings
 
 import numpy as np
 
-from regolith_ref import mixture, settling
+from regolith_ref import grid as grid_module, mixture, settling
 from regolith_ref._generated import balance
 from regolith_ref.admissibility import admissibility
 from regolith_ref.friction import clamp
@@ -34,10 +34,6 @@ from regolith_ref.scene import Scene, SceneError
 from regolith_ref.shedding import Ledger, shed
 from regolith_ref.timestepping import POSITIVITY_CFL, SSP
 
-# Dry tolerance q₁,tol as a fraction of the mean initial q₁: thinner cells are dry, carry no
-# momentum, and their velocity is desingularised (Kurganov & Petrova 2007). A layer 1e-6 of the
-# mean is far below what a deposit plot resolves, and stops films of it creeping forever.
-DRY_FRACTION = 1e-6
 # Cells per operator call in a large batch (benchmarks/bench_solver.py: a (2, B, N) face array of
 # this size still fits the cache of the machine in reports/performance.md).
 BLOCK_CELLS = 8192
@@ -58,9 +54,8 @@ def solve(scene, source=None, initial_state=None, progress=None):
     scenes = [scene] if single else _batch(scene)
     if not scenes:
         return []
-    numerics = {(s.limiter, s.theta, s.integrator, s.variables) for s in scenes}
-    if len(numerics) != 1:
-        raise ValueError("a batch must share numerics.limiter, theta, integrator and variables")
+    if len({s.batch_key for s in scenes}) != 1:
+        raise ValueError("a batch must share numerics.cells, limiter, theta, integrator and variables")
     states = [_state(scene, initial_state, "initial_state")] if single else _batch_states(scenes, initial_state)
     if source is not None and not callable(source):
         raise TypeError(f"source must be a function (nu, t) -> (s1, s2) (got {type(source).__name__})")
@@ -123,7 +118,7 @@ class _Run:
             self.big_initial = (self.q1 - self.q3).sum(axis=-1) * self.grid.dnu
         if not np.all(self.mass_initial > 0.0):
             raise ValueError("initial_state: the layer holds no mass (h = 0 in every cell)")
-        self.q1_tol = DRY_FRACTION * np.maximum(self.q1.mean(axis=-1, keepdims=True), 1e-300)
+        self.q1_tol = grid_module.DRY_FRACTION * np.maximum(self.q1.mean(axis=-1, keepdims=True), 1e-300)
         B = len(scenes)
         self.t = np.zeros(B)
         self.cfl = np.array([s.cfl for s in scenes])

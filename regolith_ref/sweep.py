@@ -276,8 +276,7 @@ def _finished(out, point):
 def _chunks(points, workers):
     groups = {}
     for p in points:
-        s = p.scene
-        groups.setdefault((s.cells, s.limiter, s.theta, s.integrator, s.variables), []).append(p)
+        groups.setdefault(p.scene.batch_key, []).append(p)
     for group in groups.values():
         size = max(1, min(BATCH, math.ceil(len(group) / (2 * max(1, workers)))))
         for start in range(0, len(group), size):

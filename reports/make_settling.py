@@ -23,7 +23,7 @@ import numpy as np  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
-from regolith_ref import Scene, solve, solver  # noqa: E402
+from regolith_ref import Scene, grid, solve  # noqa: E402
 from regolith_ref.settling import settling_time  # noqa: E402
 
 THRESHOLDS = (1e-1, 3e-2, 1e-2, 1e-3, 1e-4)
@@ -32,15 +32,15 @@ CONVERGED = 0.02  # a time that moves less than this from N to 2N is read as con
 
 def run(cells, dry_fraction=None):
     scene = Scene.from_toml(ROOT / "scenes" / "fig11a.toml").replace(cells=cells, t_end=400.0)
-    keep = solver.DRY_FRACTION
+    keep = grid.DRY_FRACTION
     try:
         if dry_fraction is not None:
-            solver.DRY_FRACTION = dry_fraction  # the study's one knob; restored below
+            grid.DRY_FRACTION = dry_fraction  # the study's one knob; restored below
         start = time.process_time()
         r = solve(scene)
         return r, time.process_time() - start
     finally:
-        solver.DRY_FRACTION = keep
+        grid.DRY_FRACTION = keep
 
 
 def row(r, seconds, label):
@@ -90,7 +90,7 @@ def main():
     lines += ["", f"Converged (change below {100 * CONVERGED:g} %): " + ("; ".join(converged) or "none") + ". "
               "The summary's `t_settle_1e-2` is the reported time to rest.", ""]
     lines += ["", "## Against the dry tolerance (N = 1024)", "",
-              "The dry tolerance q₁,tol = DRY_FRACTION × the mean initial q₁ (regolith_ref/solver.py, 1e-6): "
+              "The dry tolerance q₁,tol = DRY_FRACTION × the mean initial q₁ (regolith_ref/grid.py, 1e-6): "
               "thinner cells carry no momentum.", "", header.format("DRY_FRACTION"), rule]
     for dry in (1e-4, 1e-6, 1e-8):
         r, seconds = run(1024, dry)

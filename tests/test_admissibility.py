@@ -12,7 +12,8 @@ import pytest
 from regolith_ref import Body, Scene, solve
 from regolith_ref._generated import balance, geometry, statics
 from regolith_ref.admissibility import admissibility
-from regolith_ref.equipotential import cell_centres, coulomb_limit
+from regolith_ref.equipotential import coulomb_limit
+from regolith_ref.grid import cell_centres
 from regolith_ref.scene import Initial
 
 BODY = Body(0.4)
