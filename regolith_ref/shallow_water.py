@@ -20,7 +20,7 @@ from scipy.optimize import brentq
 from regolith_ref._generated import shallow_water as sw
 from regolith_ref.stencils import central_flux, slopes
 from regolith_ref.grid import DRY_FRACTION
-from regolith_ref.timestepping import POSITIVITY_CFL, SSP
+from regolith_ref.timestepping import POSITIVITY_CFL, SSP, ssp_stages, ssp_step
 
 GHOSTS = 2  # the slope of the outermost wet cell needs a neighbour beyond the first ghost
 
@@ -74,18 +74,14 @@ def _tendencies(h, hu, dx, g, h_tol, limiter, theta):
     return -np.diff(H1) / dx, -np.diff(H2) / dx, float(np.max(a))
 
 
-def _stages(h, hu, L0, tau, weights, dx, g, h_tol, limiter, theta):
-    """One SSP step q⁽ⁱ⁾ = a_i q⁽⁰⁾ + (1 − a_i)(q⁽ⁱ⁻¹⁾ + τ L(q⁽ⁱ⁻¹⁾)); returns the largest later-stage speed."""
-    L1, L2, _ = L0
-    h_s, hu_s, stage_speed = h, hu, 0.0
-    for i, a in enumerate(weights):
-        if i > 0:
-            L1, L2, speed = _tendencies(h_s, hu_s, dx, g, h_tol, limiter, theta)
-            stage_speed = max(stage_speed, speed)
-        h_s = a * h + (1.0 - a) * (h_s + tau * L1)
-        hu_s = a * hu + (1.0 - a) * (hu_s + tau * L2)
-        hu_s = np.where(h_s < h_tol, 0.0, hu_s)  # a dry cell carries no momentum (no creeping film)
-    return h_s, hu_s, stage_speed
+def _stage(h_tol):
+    """The shallow-water stage: q⁽ⁱ⁾ = a_i q⁽⁰⁾ + (1 − a_i)(q⁽ⁱ⁻¹⁾ + τ L(q⁽ⁱ⁻¹⁾)), and a dry cell
+    carries no momentum (no creeping film)."""
+    def stage(a, start, state, L, tau):
+        h_s = a * start[0] + (1.0 - a) * (state[0] + tau * L[0])
+        hu_s = a * start[1] + (1.0 - a) * (state[1] + tau * L[1])
+        return h_s, np.where(h_s < h_tol, 0.0, hu_s)
+    return stage
 
 
 def solve_shallow_water(h0, hu0, x_edges, t_end, cfl=0.4, limiter="minmod", theta=1.0,
@@ -106,16 +102,21 @@ def solve_shallow_water(h0, hu0, x_edges, t_end, cfl=0.4, limiter="minmod", thet
     dx = float(edges[1] - edges[0])
     h_tol = DRY_FRACTION * max(float(h.max()), 1e-300)
     t, steps, rejected = 0.0, 0, 0
+
+    def operator(state, i):
+        L1, L2, speed = _tendencies(*state, dx, g, h_tol, limiter, theta)
+        return (L1, L2), speed
+
+    def count(broken, speed, tau):
+        nonlocal rejected
+        rejected += 1
+
     while t < t_end:
-        L0 = _tendencies(h, hu, dx, g, h_tol, limiter, theta)
-        tau = min(cfl * dx / L0[2] if L0[2] > 0.0 else np.inf, t_end - t)
-        while True:
-            h_s, hu_s, stage_speed = _stages(h, hu, L0, tau, weights, dx, g, h_tol, limiter, theta)
-            if tau * stage_speed <= POSITIVITY_CFL * dx * (1 + 1e-12):
-                break
-            rejected += 1
-            tau = cfl * dx / stage_speed
-        h, hu = h_s, hu_s
+        L1, L2, speed = _tendencies(h, hu, dx, g, h_tol, limiter, theta)
+        tau = min(cfl * dx / speed if speed > 0.0 else np.inf, t_end - t)
+        (h, hu), tau = ssp_step(lambda tau: ssp_stages(weights, (h, hu), (L1, L2), tau, operator, _stage(h_tol)),
+                                tau, cfl, dx, on_reject=count)
+        tau = float(tau)
         t = t_end if tau >= t_end - t else t + tau
         steps += 1
     return ShallowWaterResult(x=0.5 * (edges[:-1] + edges[1:]), h=h, hu=hu, t=t, steps=steps, rejected=rejected)

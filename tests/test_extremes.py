@@ -27,7 +27,7 @@ import pytest
 from regolith_ref import Body, Initial, Scene, equipotential, solve
 from regolith_ref.scene import SceneError
 from regolith_ref.cli import main
-from regolith_ref.solver import _Run
+from regolith_ref.solver import runner
 
 EPS = np.finfo(float).eps
 A_EFF_MAX = 100.0
@@ -51,8 +51,8 @@ class Measurement:
 
 def measure(scene):
     """Run the scene, timing every step through ``progress`` (the solver is not touched)."""
-    run = _Run([scene], None, [None])
-    speed = float(run._tendencies(run.q1, run.m, run.t).speed[0, 0])
+    run = runner([scene])
+    speed = float(run.stepper.tendencies(run.state).speed[0, 0])
     dt_cfl0 = scene.cfl * run.grid.dnu / speed if speed > 0 else math.inf
     times = [0.0]
     start = time.perf_counter()

@@ -1,10 +1,10 @@
-"""A large batch goes through the operator in blocks of rows (solver.BLOCK_CELLS): the result is
+"""A large batch goes through the operator in blocks of rows (stepper.BLOCK_CELLS): the result is
 the unblocked one bit for bit, mixtures and sources included."""
 
 import numpy as np
 
 from regolith_ref import Scene, solve
-from regolith_ref import solver
+from regolith_ref import stepper
 from regolith_ref.scene import Mixture
 
 
@@ -16,9 +16,9 @@ def _batch():
 
 def test_blocked_batch_equals_the_unblocked_batch_bit_for_bit(monkeypatch):
     scenes = _batch()
-    assert solver.BLOCK_CELLS // 1024 < len(scenes)  # the default blocks this batch
+    assert stepper.BLOCK_CELLS // 1024 < len(scenes)  # the default blocks this batch
     blocked = solve(scenes)
-    monkeypatch.setattr(solver, "BLOCK_CELLS", 10**9)
+    monkeypatch.setattr(stepper, "BLOCK_CELLS", 10**9)
     whole = solve(scenes)
     for a, b in zip(blocked, whole):
         assert np.array_equal(a.q1, b.q1) and np.array_equal(a.q2, b.q2)

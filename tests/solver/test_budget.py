@@ -12,12 +12,13 @@ import pytest
 from regolith_ref import Scene, solve
 from regolith_ref.cli import main
 from regolith_ref.scene import Mixture, SceneError
-from regolith_ref.solver import COLLAPSE_STEPS, _Run
+from regolith_ref.controller import COLLAPSE_STEPS
+from regolith_ref.solver import runner
 
 
 def _first_cfl_step(scene):
-    run = _Run([scene], None, [None])
-    return scene.cfl * run.grid.dnu / float(run._tendencies(run.q1, run.m, run.t).speed[0, 0])
+    run = runner([scene])
+    return scene.cfl * run.grid.dnu / float(run.stepper.tendencies(run.state).speed[0, 0])
 
 
 def test_a_run_whose_first_cfl_step_predicts_more_than_max_steps_is_refused_before_it_starts():

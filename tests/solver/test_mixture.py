@@ -17,7 +17,7 @@ from derivation.gravity import A1, A2, omega as omega_symbol, omega_th_sq
 from regolith_ref import Body, Initial, Scene, SceneError, solve
 from regolith_ref._generated import statics
 from regolith_ref.scene import Mixture
-from regolith_ref.solver import _Run
+from regolith_ref.solver import runner
 from tests.solver.symmetry import mirrored
 
 
@@ -42,21 +42,21 @@ def mixture_scenes(draw, **fixed):
 
 def _run_checking_stages(scene):
     """Solve while asserting 0 ≤ q₃ ≤ q₁ on every state the operator sees (every stage)."""
-    run = _Run([scene], None, [None])
-    operator = run._tendencies
+    run = runner([scene])
+    operator = run.stepper.operator
 
-    def checked(q1, m, t, q3=None):
+    def checked(state, rows, grid, q1, m, q3, t):
         assert np.all(q3 >= 0.0) and np.all(q3 <= q1), (q3 - q1).max()
-        return operator(q1, m, t, q3)
+        return operator(state, rows, grid, q1, m, q3, t)
 
-    run._tendencies = checked
+    run.stepper.operator = checked
     return run.run()[0]
 
 
 # A scene of this strategy that ran for minutes: its step size collapses at t ≈ 0.96 to ~1e-6 (a
 # thin fast needle-ish body, ω = −0.91, all small grains with η = 0), 2e5 steps reaching only
 # t = 1.19 in 143 s (and 568 s once, replaying it in a local checkout). The step-collapse guard
-# (solver.COLLAPSE_STEPS) now stops it cleanly after ~3000 steps, in about 2 s.
+# (controller.COLLAPSE_STEPS) now stops it cleanly after ~3000 steps, in about 2 s.
 COLLAPSING = Scene(mu_e=0.2, omega=-0.9118201256261996, delta_deg=15.200698139138508, epsilon=0.001,
                    initial=Initial(kind="uniform", H=1.969182667187245), cells=128, t_end=1.6073915549464255,
                    limiter="mc", shedding=False, mixture=Mixture(small_fraction=1.0, eta=0.0))
@@ -121,8 +121,8 @@ def test_plug_flow_carries_a_graded_profile_with_the_grains():
     for N in (128, 256, 512):
         scene = Scene(omega=0.34, delta_deg=4.0, cells=N, t_end=3.0, coriolis=False, shedding=False,
                       mixture=Mixture(0.5, 1.0))
-        run = _Run([scene], None, [None])
-        q1 = run.q1[0]
+        run = runner([scene])
+        q1 = run.state.q1[0]
         h = q1 / run.grid.g[0]
         r = solve(scene, initial_state=(h, 0.0 * h, profile(_mass_label(q1))))
         final = r.q1[-1]
@@ -136,9 +136,9 @@ def test_plug_flow_carries_a_graded_profile_with_the_grains():
 def test_plug_flow_treats_both_species_alike(scene, nu0):
     """η = 1: swapping the species (Φ̄ → 1 − Φ̄) gives the complement to round-off; with shear
     (η < 1) it does not, the big grains being the faster ones."""
-    run = _Run([scene], None, [None])
+    run = runner([scene])
     x = run.grid.nu
-    h = (run.q1[0] / run.grid.g[0])
+    h = (run.state.q1[0] / run.grid.g[0])
     phi = 0.5 + 0.4 * np.cos(x - nu0)
     states = [(h, 0.0 * h, phi), (h, 0.0 * h, 1.0 - phi)]
     a, b = solve([scene, scene], initial_state=states)

@@ -12,7 +12,7 @@ from regolith_ref import Body, Initial, Scene, equipotential, solve
 from regolith_ref.friction import clamp
 from regolith_ref.grid import build_grid
 from regolith_ref.kt import tendencies
-from regolith_ref.solver import _Run
+from regolith_ref.solver import runner
 from tests.solver.symmetry import mirrored
 
 
@@ -79,12 +79,7 @@ def test_a_layer_inside_the_static_band_stays_exactly_at_rest(delta, where, mu_e
     r = solve(scene)
     assert r.summary["stopped"] and r.summary["t_final"] == 0.0 and r.summary["moving_fraction"] == 0.0
     assert np.array_equal(r.H[0], r.H[-1]) and np.all(r.u == 0.0)
-    run = _Run([scene], None, [None])
-    q1, m = run.q1.copy(), run.m.copy()
-    for _ in range(20):
-        tend = run._tendencies(run.q1, run.m, run.t)
-        run._step(tend, np.array([0.05]))
-    assert np.array_equal(run.q1, q1) and np.array_equal(run.m, m)
+    assert _forced_steps_change_nothing(runner([scene]), 20)
 
 
 @pytest.mark.parametrize("omega", [0.65, 0.7, 0.75])
@@ -157,15 +152,14 @@ def test_pressure_switch_removes_exactly_the_pressure_terms():
     from regolith_ref._generated import balance
     scene = Scene(omega=0.6, delta_deg=5.0, cells=32, initial=Initial(kind="dune", nu0=1.0, amplitude=2.0,
                                                                        width=0.4, base=0.2))
-    run_on, run_off = _Run([scene], None, [None]), _Run([scene.replace(pressure=False)], None, [None])
-    on = tendencies(run_on.q1, run_on.m, run_on.grid, run_on.numerics, run_on.q1_tol)
-    off = tendencies(run_off.q1, run_off.m, run_off.grid, run_off.numerics, run_off.q1_tol)
+    run_on, run_off = runner([scene]), runner([scene.replace(pressure=False)])
+    on, off = (tendencies(r.state.q1, r.state.m, r.grid, r.stepper.numerics, r.state.q1_tol) for r in (run_on, run_off))
     assert np.array_equal(on.L1, off.L1)  # at rest no mass moves either way
     grid = run_on.grid
     # The cell kernel carries √g b₂ as one coefficient (balance.cell_coefficients), so the gravity
     # source is q₁·(√g b₂) to the bit; that coefficient is √g b₂ to rounding.
     assert np.allclose(grid.sqrt_g_b2, grid.sqrt_g * grid.b2, rtol=4 * np.finfo(float).eps, atol=0.0)
-    assert np.all(off.R == balance.source_gravity(run_on.q1, 1.0, grid.sqrt_g_b2))
+    assert np.all(off.R == balance.source_gravity(run_on.state.q1, 1.0, grid.sqrt_g_b2))
     assert np.any(on.R != off.R)
 
 
@@ -174,9 +168,14 @@ def test_stopping_early_does_not_change_the_deposit():
     scene = Scene(omega=0.34, delta_deg=4.0, cells=128, t_end=100.0)
     r = solve(scene)
     assert r.summary["stopped"] and r.summary["t_final"] < scene.t_end and r.summary["moving_fraction"] == 0.0
-    run = _Run([scene], None, [(r.h[-1], r.u[-1])])
-    q1, m = run.q1.copy(), run.m.copy()
-    for _ in range(50):
-        tend = run._tendencies(run.q1, run.m, run.t)
-        run._step(tend, np.array([0.05]))
-    assert np.array_equal(run.q1, q1) and np.array_equal(run.m, m)
+    assert _forced_steps_change_nothing(runner([scene], states=[(r.h[-1], r.u[-1])]), 50)
+
+
+def _forced_steps_change_nothing(run, steps):
+    """Force ``steps`` steps of τ = 0.05 on a run's state: whether no bit of q₁, m changes."""
+    state = run.state
+    q1, m = state.q1.copy(), state.m.copy()
+    for _ in range(steps):
+        tend = run.stepper.tendencies(state)
+        state.q1, state.m, *_ = run.stepper.step(state, tend, np.array([0.05]), np.array([True]))
+    return np.array_equal(state.q1, q1) and np.array_equal(state.m, m)
