@@ -1,5 +1,5 @@
 # %% [markdown]
-# # A manufactured solution with a binary mixture (§5, issue 6)
+# # A manufactured solution with a binary mixture (§5)
 #
 # Smooth periodic exact fields H = √g h > 0, ū₂ > 0 (one sign, so friction is smooth) and a
 # small-grain fraction Φ̄ strictly inside (0, 1); SymPy computes the residuals (s₁, s₂, s₃)

@@ -1,5 +1,5 @@
 # %% [markdown]
-# # Manufactured solutions of (4.2)–(4.3) (issue 4)
+# # Manufactured solutions of (4.2)–(4.3)
 #
 # We choose smooth periodic exact fields H(ν, t) = √g h > 0 and ū₂(ν, t) > 0 and let SymPy
 # compute the residual (s₁, s₂) they leave in (4.2)–(4.3), built from the derivation's own flux

@@ -71,7 +71,7 @@ def level_faces(C, use, dry):
 
 def source_at_rest(q1, C, grid, q1_tol):
     """[p(C, ν_{j+½}) − p(C, ν_{j−½})]/Δν − S(q₁, m = 0) with k = 1: added to the cell source."""
-    eps, omega = grid.epsilon, grid.omega
+    eps, omega = grid.epsilon, grid.omega_coriolis
     one = np.ones_like(grid.epsilon)
     q1_plus, q1_minus = _equilibrium_masses(C, C, grid)
     zero = np.zeros_like(q1)

@@ -181,7 +181,7 @@ class Controller:
         q1 = np.stack([s[1] for s in self.snapshots[b]])
         m = np.stack([s[2] for s in self.snapshots[b]])
         g, sqrt_g = grid.g[b], grid.sqrt_g[b]
-        eps, omega = grid.epsilon[b, 0], grid.omega[b, 0]
+        eps, omega = grid.epsilon[b, 0], grid.omega_coriolis[b, 0]
         u = balance.velocity_from_momentum(q1, m, sqrt_g, state.q1_tol[b, 0])
         h = balance.depth_from_mass(q1, g)
         H = balance.vertical_extent(q1, sqrt_g)

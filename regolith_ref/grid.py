@@ -30,12 +30,11 @@ class Grid:
     nu_face: np.ndarray
     g: np.ndarray
     sqrt_g: np.ndarray
-    b1: np.ndarray
     b2: np.ndarray
     g_face: np.ndarray
     sqrt_g_face: np.ndarray
     epsilon: np.ndarray
-    omega: np.ndarray  # Coriolis rate in ψ, the fluxes and the speeds (0 with coriolis off)
+    omega_coriolis: np.ndarray  # ω where the Coriolis terms use it (ψ, fluxes, speeds), 0 with coriolis off
     tan_delta: np.ndarray
     k_active: np.ndarray  # 0 with pressure off
     k_passive: np.ndarray
@@ -113,9 +112,9 @@ def build_grid(scenes):
     return Grid(
         **equilibrium,
         cells=cells, dnu=dnu, nu=nu, nu_face=nu_face,
-        g=rows(lambda b, s: geometry.metric_g(nu, b.mu_e)), sqrt_g=sqrt_g, b1=b1, b2=b2,
+        g=rows(lambda b, s: geometry.metric_g(nu, b.mu_e)), sqrt_g=sqrt_g, b2=b2,
         g_face=rows(lambda b, s: geometry.metric_g(nu_face, b.mu_e)), sqrt_g_face=sqrt_g_face, epsilon=epsilon,
-        omega=column(lambda b, s: s.omega if s.coriolis else 0.0),
+        omega_coriolis=column(lambda b, s: s.omega if s.coriolis else 0.0),
         tan_delta=column(lambda b, s: math.tan(math.radians(s.delta_deg))),
         k_active=k_active, k_passive=k_passive,
         shedding=np.array([[s.shedding] for s in scenes]),

@@ -121,7 +121,7 @@ def _cell_terms(q1, m, grid, q1_tol):
     du_cell, du_face = stretching(u, m != 0.0)
     k = _earth_pressure(grid, du_cell)
     psi, S, friction = balance.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
-                                          grid.c_beta_p, grid.epsilon, grid.omega, k, grid.tan_delta)
+                                          grid.c_beta_p, grid.epsilon, grid.omega_coriolis, k, grid.tan_delta)
     return u, du_face, psi, S, friction, k
 
 
@@ -171,7 +171,7 @@ def _face_fluxes(q1, m, u, du_face, rest, grid, numerics, q1_tol, q3, eta, cell)
             m_f = np.where(rest & rest_r, 0.0, m_f)
     k_face = _earth_pressure(grid, du_face)
     v_f, m_f, f1, f2, p, a_f = balance.face_state(q1_f, m_f, grid.inv_g_face, grid.alpha_g2_face, grid.sqrt_g_b1_face,
-                                                  grid.c_p_face, grid.epsilon, grid.omega, k_face, q1_tol)
+                                                  grid.c_p_face, grid.epsilon, grid.omega_coriolis, k_face, q1_tol)
     a = np.maximum(a_f[0], a_f[1])
     sides = [f1, f2]
     if q3 is not None:
@@ -214,7 +214,7 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
     if source is not None:
         L1 = L1 + source[0]
         L2 = L2 + source[1]
-    R = balance.momentum_tendency(L1, L2, q1, grid.epsilon, grid.omega)
+    R = balance.momentum_tendency(L1, L2, q1, grid.epsilon, grid.omega_coriolis)
     L3 = None
     if q3 is not None:
         L3 = (behind(H3) - H3) / grid.dnu

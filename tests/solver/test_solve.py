@@ -137,12 +137,12 @@ def test_physics_switches_enter_as_zero_coefficients():
     """Each switch removes its own coefficients only: Coriolis ω, curvature α and β, pressure k."""
     base = Scene(omega=0.6, delta_deg=5.0, cells=32)
     on = build_grid([base])
-    for name, fields in (("coriolis", ("omega",)), ("curvature", ("alpha_g2", "alpha_g2_face", "c_beta")),
+    for name, fields in (("coriolis", ("omega_coriolis",)), ("curvature", ("alpha_g2", "alpha_g2_face", "c_beta")),
                          ("pressure", ("k_active", "k_passive", "c_beta_p"))):
         off = build_grid([base.replace(**{name: False})])
         for field in fields:
             assert np.all(getattr(off, field) == 0.0) and np.any(getattr(on, field) != 0.0), (name, field)
-        for field in ("g", "b1", "b2", "tan_delta", "epsilon"):
+        for field in ("g", "sqrt_g_b1", "b2", "tan_delta", "epsilon"):
             assert np.array_equal(getattr(off, field), getattr(on, field))
 
 
