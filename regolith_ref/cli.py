@@ -247,24 +247,18 @@ def run_equipotential(args):
 def run_sweep(args):
     import os
 
-    from regolith_ref.sweep import Sweep, SweepError, check_folder, run_sweep as sweep_points
+    from regolith_ref.sweep import Sweep, SweepError, check_folder, executor as sweep_executor, \
+        run_sweep as sweep_points
 
+    workers = None
+    if args.workers is not None:
+        workers = int(_number("--workers", args.workers, "an integer >= 1", lambda v: v >= 1 and v == int(v)))
     try:
         sweep = Sweep.from_toml(args.sweep)
         check_folder(sweep, args.out, args.force)
+        executor, workers, close, stop = sweep_executor(workers, args.scheduler)
     except SweepError as error:
         raise UsageError(str(error)) from None
-    if args.scheduler is None:
-        workers = os.cpu_count() or 1
-        if args.workers is not None:
-            workers = _number("--workers", args.workers, "an integer >= 1", lambda v: v >= 1 and v == int(v))
-        workers = int(workers)
-        executor = _process_pool(workers)
-        close, stop = executor.shutdown, lambda: _stop_pool(executor)
-    else:
-        client = _dask_client(args.scheduler)
-        workers = max(1, sum(client.nthreads().values()))
-        executor, close, stop = client.get_executor(), client.close, client.close
     try:
         outcome = sweep_points(sweep, args.out, executor, workers=workers, force=args.force,
                                progress=_progress_bar(), argv=args.argv)
@@ -293,43 +287,6 @@ def _sweep_stopped(error, force):
         print(f"regolith: terminated; finished points are kept: {resume}", file=sys.stderr)
         return 143
     raise error
-
-
-def _process_pool(workers):
-    import concurrent.futures
-    import multiprocessing
-
-    # spawn: a forked child would inherit the parent's threads and locks (a Dask client's, say)
-    return concurrent.futures.ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
-                                                  initializer=_worker_ignores_ctrl_c)
-
-
-def _worker_ignores_ctrl_c():
-    """Ctrl-C reaches the whole process group: only the parent handles it (and stops the workers),
-    so that no worker prints a traceback."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def _stop_pool(executor):
-    """Shut the pool down without waiting for running chunks: terminate its workers (after an
-    interrupt they would otherwise run on, or be orphaned, with the resource tracker)."""
-    processes = list((executor._processes or {}).values())  # no public way before Python 3.14
-    executor.shutdown(wait=False, cancel_futures=True)
-    for process in processes:
-        process.terminate()
-    for process in processes:
-        process.join()
-
-
-def _dask_client(address):
-    try:
-        import distributed
-    except ImportError:
-        raise UsageError("--scheduler needs dask.distributed: pip install 'regolith_ref[dask]'") from None
-    try:
-        return distributed.Client(address)
-    except (OSError, TimeoutError, ValueError) as error:
-        raise UsageError(f"--scheduler {address!r}: cannot connect ({error})") from None
 
 
 def _dispatch(argv):
