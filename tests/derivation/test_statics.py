@@ -56,3 +56,11 @@ def test_critical_angle_conditions_are_the_stationary_points():
         # and the pair satisfies the stationarity condition
         cond = S.stationary[name].subs({sp.cos(S.theta): cos_c, sp.sin(S.theta): sin_c})
         assert sp.simplify(cond) == 0
+
+
+def test_earth_pressure_coefficients_have_savage_and_hutters_values():
+    """Savage & Hutter (1989): φ = 30°, δ = 20° gives k_act = 0.63166, k_pass = 2.70168."""
+    from regolith_ref._generated import statics
+
+    assert round(float(statics.earth_pressure_active(math.radians(30), math.radians(20))), 5) == 0.63166
+    assert round(float(statics.earth_pressure_passive(math.radians(30), math.radians(20))), 5) == 2.70168

@@ -294,3 +294,28 @@ def test_regolith_run_writes_phi_species_summary_and_the_mixture_figure(tmp_path
     assert main(["run", str(path), "--out", str(tmp_path / "bad")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "mixture.eta must be in [0, 1]" in err[0] and not (tmp_path / "bad").exists()
+
+
+@given(st.lists(st.floats(0.0, 1.0), min_size=8, max_size=8), st.lists(st.floats(0.01, 3.0), min_size=8, max_size=8),
+       st.lists(st.floats(-0.5, 0.5), min_size=8, max_size=8))
+def test_face_fractions_conserve_the_small_grains_of_each_cell(phi, q1, spread):
+    """Where the cell's face masses average to q₁ⱼ, (q₁⁻Φ̄⁻ + q₁⁺Φ̄⁺)/2 = q₁ⱼΦ̄ⱼ: the reconstruction
+    moves no small grains between cells (swapped weights w⁻, w⁺ would)."""
+    from regolith_ref.mixture import face_fractions
+
+    phi, q1, spread = (np.array(x) for x in (phi, q1, spread))
+    q1_minus, q1_plus = q1 * (1 - spread), q1 * (1 + spread)
+    d_phi = 0.3 * (np.roll(phi, -1) - np.roll(phi, 1))
+    phi_minus, phi_plus = face_fractions(phi, d_phi, q1_minus, q1_plus)
+    assert np.allclose(0.5 * (q1_minus * phi_minus + q1_plus * phi_plus), q1 * phi, rtol=1e-13, atol=1e-15)
+    assert np.all((0.0 <= phi_minus) & (phi_minus <= 1.0) & (0.0 <= phi_plus) & (phi_plus <= 1.0))
+
+
+@given(st.floats(0.0, 0.999), st.floats(0.0, 1.0))
+def test_the_big_grains_carry_the_rest_of_the_flux_at_their_speed_factor(phi, eta):
+    """(5.6) with inverse grading: per unit bulk flux the big grains carry 1 − small_flux, at mean
+    speed (1 − small_flux)/(1 − Φ̄) = 1 + (1 − η)Φ̄ (big_speed_factor) times the bulk's."""
+    from regolith_ref._generated import balance
+
+    small = balance.small_flux(phi, 1.0, eta)
+    assert math.isclose((1.0 - small) / (1.0 - phi), balance.big_speed_factor(phi, eta), rel_tol=1e-12)

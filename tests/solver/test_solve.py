@@ -179,3 +179,13 @@ def _forced_steps_change_nothing(run, steps):
         tend = run.stepper.tendencies(state)
         state.q1, state.m, *_ = run.stepper.step(state, tend, np.array([0.05]), np.array([True]))
     return np.array_equal(state.q1, q1) and np.array_equal(state.m, m)
+
+
+def test_above_omega_sh_exactly_the_cells_with_psi_at_or_above_zero_shed_at_once():
+    """ω = 1.01 ω_sh, μ_E = 0.4, N = 128: at t = 0 the cells whose ψ(ν_j) ≥ 0 at rest (§3.1), and
+    only they, lose contact (8 cells about the major axis)."""
+    body = Body(0.4)
+    r = solve(Scene(mu_e=0.4, omega=1.01 * body.omega_sh, delta_deg=10.0, cells=128, t_end=1e-9))
+    at_start = r.shed["shed_t"] == 0.0
+    lifting = body.psi(r.nu, 1.01 * body.omega_sh) >= 0.0
+    assert lifting.sum() == 8 and np.array_equal(np.sort(r.shed["shed_nu"][at_start]), r.nu[lifting])
