@@ -26,6 +26,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 from regolith_ref import Body, Scene, equipotential, solve  # noqa: E402
 from regolith_ref._generated import statics  # noqa: E402
+from regolith_ref.settling import settling_time  # noqa: E402
 
 
 def l1(H, ref):
@@ -33,13 +34,10 @@ def l1(H, ref):
 
 
 def settled(r, level):
-    """The first output time after which the moving mass fraction (mass in cells with ū₂ ≠ 0) stays
-    below ``level``; None if it does not by t_end."""
-    moving = np.array([q1[u != 0.0].sum() / q1.sum() for q1, u in zip(r.q1, r.u)])
-    above = np.nonzero(moving >= level)[0]
-    if not len(above):
-        return float(r.t[0])
-    return float(r.t[above[-1] + 1]) if above[-1] + 1 < len(r.t) else None
+    """The first time after which the moving mass fraction (mass in cells with m ≠ 0) stays at
+    most ``level``, from the fraction the solver keeps after every step
+    (``regolith_ref.settling.settling_time``); None if it does not by t_end."""
+    return settling_time(r.history["history_t"], r.history["history_moving_fraction"], level)
 
 
 def fig10_rows(sizes, t_end):
@@ -103,7 +101,8 @@ def lake_rows(sizes, t_end):
                           output_times=(1.0,))
             eq = equipotential(scene)
             r = solve(scene, initial_state=(eq.h, np.zeros(cells)))
-            rows.append((variables, cells, float(np.max(np.abs(r.u[0]))), float(np.max(np.abs(r.u[-1]))),
+            at_1 = int(np.flatnonzero(r.t == 1.0)[0])  # snapshot 0 is the initial state (t = 0)
+            rows.append((variables, cells, float(np.max(np.abs(r.u[at_1]))), float(np.max(np.abs(r.u[-1]))),
                          l1(r.H[-1], eq.H)))
             print("lake", rows[-1], file=sys.stderr)
     return rows
@@ -145,8 +144,9 @@ def main(argv=None):
             "separates the friction limit. Time to rest: no run "
             "stops outright (a small fraction of the mass keeps moving at t_end, falling with N: films at the "
             "shorelines and the slow sloshing a 0.1° friction leaves), so the table gives the settling time "
-            "instead — the first output time (every 1 time unit) after which the moving mass fraction stays "
-            "below 1 % and below 0.1 %.", "",
+            "instead — the first time after which the moving mass fraction stays at most 1 % and at most "
+            "0.1 % (`regolith_ref.settling.settling_time` on the fraction the solver records after every step; "
+            "earlier versions of this report read it off the output times, every 1 time unit).", "",
             f"## Figure 10 (ω = 0.34) against δ → 0 at N = {128 if args.quick else 512}", "",
             "| δ (°) | L1(H − H_eq)/ΣH_eq | moving fraction |", "|---|---|---|"]
     out += [f"| {d:g} | {e:.3e} | {mf:.2e} |" for d, e, mf in dl]
