@@ -34,7 +34,11 @@ def _row(row):
         verdict = "pass"
     except AssertionError:
         physics, verdict = "—", f"**FAIL**: {_failed_check(m)}"
-    outcome = f"t_end {s['t_final']:g}" if s["stop_reason"] == "t_end" else f"rest at t = {s['t_final']:.4g}"
+    outcome = {"t_end": f"t_end {s['t_final']:g}", "rest": f"rest at t = {s['t_final']:.4g}"}.get(
+        s["stop_reason"], f"**{s['stop_reason']}** at t = {s['t_final']:.4g}")
+    if not s["admissible"] and s["moving_fraction"] == 0.0:  # all at rest, yet (3.6) does not hold
+        ratio = "∞" if s["yield_ratio_max"] is None else f"{s['yield_ratio_max']:.3g}"
+        outcome += f"; **nothing moves, yet not admissible** (yield ratio {ratio})"
     dt = "—" if math.isnan(m.min_dt) else f"{m.min_dt / m.dt_cfl0:.2e}"
     a_eff = "—" if math.isnan(m.min_dt) else f"{m.a_eff:.3g}"
     return (f"| {row.name} | {scene.cells} | {outcome} | {s['steps']} ({s['rejected_steps']}) | {m.wall:.1f} | "
@@ -149,7 +153,7 @@ def main():
         "  still moving at t = 20:",
         "  the band (3.9) is the leading-order criterion, and on this needle-flat body (γ = 0.05) the O(ε)",
         "  pressure terms are not negligible. At μ_E = 0.4 (δ = 45°) and μ_E = 3 the band holds with every term.",
-        "- Near ω_sh the layer sheds ≈ 85 % whether ω is just below or just above ω_sh; just below, the",
+        "- Near ω_sh the layer sheds ≈ 89 % whether ω is just below or just above ω_sh; just below, the",
         "  losses start only once the flow reaches the lift-off speed.",
         "",
     ]
