@@ -19,6 +19,10 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 FIGURES = ROOT / "reports" / "figures" / "solver"
 
 
+def _time(t):
+    return "> t_end" if t is None else f"{t:.4g}"
+
+
 def main():
     FIGURES.mkdir(parents=True, exist_ok=True)
     rows = []
@@ -42,13 +46,15 @@ def main():
         f"Machine: {platform.machine()}, {platform.python_implementation()} {platform.python_version()}, "
         "wall times single-threaded NumPy.",
         "",
-        "| scene | ω | δ | N | t_final | stopped | moving fraction | shed fraction (prograde) | H_max at ν | L1 vs (4.4) | wall (s) |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| scene | ω | δ | N | t_final | stopped | moving fraction | t_settle(1 %) | largest yield ratio (admissible) "
+        "| shed fraction (prograde) | H_max at ν | L1 vs (4.4) | wall (s) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for name, scene, s, wall, extra in rows:
         pro = s["mass_shed_prograde"] / s["mass_initial"]
         lines.append(f"| [{name}](figures/solver/{name}.png) | {scene.omega:g} | {scene.delta_deg:g}° | {scene.cells} | "
-                     f"{s['t_final']:.4g} | {s['stopped']} | {s['moving_fraction']:.2e} | "
+                     f"{s['t_final']:.4g} | {s['stopped']} | {s['moving_fraction']:.2e} | {_time(s['t_settle_1e-2'])} | "
+                     f"{s['yield_ratio_max']:.3g} ({s['admissible']}) | "
                      f"{s['shed_fraction']:.2%} ({pro:.2%}) | {s['H_max']:.3f} at {s['nu_H_max']:.3f} | "
                      f"{extra or '—'} | {wall:.1f} |")
     lines += [
@@ -56,16 +62,26 @@ def main():
         "**Coming to rest.** A scene stops when every cell rests (m = 0) and every cell's driving force",
         "is within its friction bound; that state is a fixed point of the scheme, so the stop changes",
         "the deposit by exactly nothing (`tests/solver/test_solve.py::test_stopping_early_does_not_change_the_deposit`",
-        "forces 50 more steps and compares bits). What makes rest reachable: no numerical diffusion and",
-        "no outflow at faces beside resting cells (a deposit loses mass only once it yields), the",
-        "friction clamp with stopped cells kept at rest through the Runge–Kutta combination, the",
-        "relative momentum m = q₂ − εωq₁² as the state (rest is m = 0 exactly), and dry cells",
-        "(q₁ < 10⁻⁶ of the mean) without momentum.",
+        "forces 50 more steps and compares bits). Rest is decided face by face by the yield criterion",
+        "(3.6) (`regolith_ref/kt.py: holding_faces`): a face beside a resting cell is closed (no transport,",
+        "no numerical diffusion) only where friction holds the control volume between the two cell",
+        "centres; where it does not, the face carries the full central flux and the deposit yields there,",
+        "from a crest or a deposit's edge too. With the friction clamp keeping stopped cells at rest through",
+        "the Runge–Kutta combination, the relative momentum m = q₂ − εωq₁² as the state (rest is m = 0",
+        "exactly) and dry cells (q₁ < 10⁻⁶ of the mean) without momentum, an admissible deposit stays exactly",
+        "at rest. t_settle(1 %) is the time after which at most 1 % of the mass moves",
+        "(`regolith_ref.settling`, from the moving fraction after every step): where friction cannot hold",
+        "a layer it drains in films whose exact stop depends on N and the dry tolerance, while t_settle is",
+        "converged (reports/settling.md). The yield ratio is |driving force|/Coulomb bound over the final",
+        "state's resting cells (`regolith_ref.admissibility`); admissible says it is within the",
+        "discretisation's tolerance. In a state still moving a ratio above 1 is a face yielding now; in a",
+        "state where nothing moves (moving fraction 0) it is a deposit friction should not hold.",
         "",
-        "**Not yet at rest.** The near-frictionless figure-10 layers (δ = 0.1°) still slosh at t_end; their",
-        "deposit is within a few per cent of the equipotential. Scenes above ω_sh or at small δ (12(b),",
-        "13(b), 15, 16, 17(b), 18(b)) keep a small fraction moving or shedding at t_end. The default scheme is",
-        "not well balanced for the equipotential; reports/equipotential.md measures it and the",
+        f"**Not at rest at t_end:** {', '.join(name for name, _, s, _, _ in rows if not s['stopped'])}. The",
+        "near-frictionless figure-10 layers (δ = 0.1°) still slosh at t_end; their deposit is within a few",
+        "per cent of the equipotential. The others are above ω_sh or at small δ, or drain films from",
+        "crests that yield; the moving fraction and t_settle(1 %) say how much is still moving. The default",
+        "scheme is not well balanced for the equipotential; reports/equipotential.md measures it and the",
         "`variables = \"equilibrium\"` option that is.",
         "",
     ]
