@@ -90,26 +90,30 @@ def _reconstruct(q1, m, u, grid, numerics, q1_tol):
     return q1_f, m_f, None
 
 
-def _face_drive(q1, psi, S, friction, k, grid):
+def _face_drive(q1, psi, S, friction, k, grid, dry):
     """The driving force on the control volume from centre j to centre j + 1, the centre-pressure
     difference of (4.3) over Δν plus the cells' mean source, (p̂ⱼ − p̂ⱼ₊₁)/Δν + ½(Sⱼ + Sⱼ₊₁), and
-    its friction bound ½(fⱼ + fⱼ₊₁)."""
+    its friction bound ½(fⱼ + fⱼ₊₁). A dry cell (q₁ < q₁,tol) carries no momentum and feels no
+    force, so it counts as empty: beside it a face weighs the wet side alone (else a film at the
+    edge of the static band, held in its own cell, would be opened by the film just beyond it and
+    leak into it without end)."""
+    q1, S, friction = (np.where(dry, 0.0, x) for x in (q1, S, friction))
     p = balance.flux_pressure_m(q1, grid.g, psi, grid.epsilon, k)
     return (p - ahead(p)) / grid.dnu + 0.5 * (S + ahead(S)), 0.5 * (friction + ahead(friction))
 
 
-def holding_faces(q1, psi, S, friction, k, grid):
+def holding_faces(q1, psi, S, friction, k, grid, dry):
     """Faces whose control volume friction holds, |drive| ≤ bound (``_face_drive``): the yield
     criterion (3.6) with its pressure gradient taken across the face. A resting cell's own
     reconstructed slope is zero at a crest or a deposit's edge (minmod), and would hide it."""
-    drive, bound = _face_drive(q1, psi, S, friction, k, grid)
+    drive, bound = _face_drive(q1, psi, S, friction, k, grid, dry)
     return np.abs(drive) <= bound
 
 
 def holding_ratio(q1, m, grid, q1_tol):
     """|drive|/bound of every face at the state (q₁, m): ≤ 1 where friction holds it (0 where
     nothing drives it, ∞ where something does and nothing resists)."""
-    drive, bound = _face_drive(q1, *_cell_terms(q1, m, grid, q1_tol)[2:], grid)
+    drive, bound = _face_drive(q1, *_cell_terms(q1, m, grid, q1_tol)[2:], grid, q1 < q1_tol)
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(drive == 0.0, 0.0, np.abs(drive) / bound)
 
@@ -187,7 +191,7 @@ def _face_fluxes(q1, m, u, du_face, rest, grid, numerics, q1_tol, q3, eta, cell)
     fluxes = [central_flux(f[0], f[1], w[0], w[1], a) for f, w in zip(sides, diffused)]
     if any_rest:
         dry = q1 < q1_tol
-        holds = holding_faces(q1, *cell, grid)
+        holds = holding_faces(q1, *cell, grid, dry)
         if equilibrium is not None:  # a discrete equipotential holds by its balance, not by friction
             holds |= balanced.level_faces(equilibrium[0], equilibrium[1], dry)
         H1, H2_out, H2_in, H3 = _resting_faces(fluxes, sides, p, rest, rest_r, dry, holds)

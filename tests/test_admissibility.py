@@ -132,7 +132,7 @@ def test_moving_cells_are_not_judged():
 
 
 SCENES = sorted((pathlib.Path(__file__).resolve().parent.parent / "scenes").glob("*.toml"))
-STOPPING_AT_256 = {"fig11a", "fig11b", "fig13b", "fig14a", "fig17a", "fig18a", "fig19"}
+STOPPING_AT_256 = {"fig11a", "fig11b", "fig13b", "fig14a", "fig14b", "fig17a", "fig18a", "fig19"}
 
 
 @pytest.mark.parametrize("path", SCENES, ids=lambda p: p.stem)
@@ -163,3 +163,12 @@ def heaps(draw):
 def test_a_drawn_scene_that_comes_to_rest_is_admissible(scene):
     s = solve(scene).summary
     assert not s["stopped"] or (s["admissible"] and s["yield_ratio_max"] <= 1.0 + 1e-9), s
+
+
+def test_a_film_at_the_edge_of_the_static_band_does_not_leak_into_the_dry_cell_beside_it():
+    """Figure 18(a) at N = 1024 (the regression it exposed): films below the dry tolerance beside a
+    film held at the edge of the static band opened the face between them, and the held film leaked
+    into them without end (every cell at rest, q₁ changing by 1e-10 per step, never stopped). A dry
+    cell feels no force: the face weighs the wet side alone, and the deposit comes to rest."""
+    s = solve(Scene.from_toml(pathlib.Path(__file__).resolve().parent.parent / "scenes" / "fig18a.toml")).summary
+    assert s["stopped"] and s["stop_reason"] == "rest" and s["admissible"], s
