@@ -17,7 +17,7 @@ import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
 
-from tests.test_extremes import A_EFF_MAX, REFUSALS, ROWS, SCENE, check_stable, measure  # noqa: E402
+from verification.extremes import A_EFF_MAX, REFUSALS, ROWS, SCENE, check_stable, measure  # noqa: E402
 from regolith_ref import Initial, Scene, solve  # noqa: E402
 from regolith_ref.cli import main as cli  # noqa: E402
 from regolith_ref.scene import SceneError  # noqa: E402

@@ -46,7 +46,7 @@ def test_mc_reconstructing_velocity_keeps_the_step_at_a_dry_front():
 
 
 def test_velocity_reconstruction_is_second_order_on_the_manufactured_solution():
-    from tests.solver.mms import exact, residual_source
+    from verification.mms import exact, residual_source
 
     errors = []
     for cells in (64, 128, 256):

@@ -7,7 +7,7 @@ import pytest
 
 from regolith_ref import Scene, equipotential, solve
 from regolith_ref.scene import SceneError
-from tests.solver.mms import exact, residual_source
+from verification.mms import exact, residual_source
 
 
 @pytest.mark.parametrize("omega", [0.34, 0.76])
