@@ -342,137 +342,13 @@ assert sp.simplify(lambda_3 - (eta + 2 * (1 - eta) * Phi)) == 0
 assert sp.expand(big_speed_factor - lambda_3 - (1 - eta) * (1 - Phi)) == 0  # ≥ 0 on [0, 1]²
 
 # %% [markdown]
-# ## Fused kernels: one face state and one cell, composed from the pieces
-# The face and cell quantities the solver needs, composed from the pieces above with common
-# subexpressions shared (g = √g², ū₂, ψ); the straight-line kernels the solver calls (below) are
-# asserted equal to these. At a face the
-# momentum is re-formed from the desingularised velocity, m = √g q₁ ū₂, so a near-dry face
-# carries no spurious momentum. In a cell the switches enter as coefficients: c_curv (1 or 0)
-# multiplies the β sources, c_pres (1 or 0) the pressure source.
-
-# %%
-B2 = sp.Symbol("b2", real=True)
-u_face = velocity_desingularised
-m_face = SQRT * Q1 * u_face
-psi_face = psi_primitive.subs({Uu: u_face, GG: SQRT**2})
-pressure_face = flux_pressure_m.subs({PSI: psi_face, GG: SQRT**2})
-face_kernel = (
-    u_face,
-    m_face,
-    flux_mass_m.subs({M: m_face, GG: SQRT**2}),
-    flux_transport_m.subs({U: u_face, M: m_face}) + pressure_face,
-    pressure_face,
-    (sp.Abs(half_trace_primitive) + sp.sqrt(sp.Abs(disc_primitive))).subs(
-        {Hh: Q1 / SQRT**2, Uu: u_face, PSI: psi_face}).subs(GG, SQRT**2),
-)
-psi_cell = psi_face
-cell_kernel = (
-    u_face,
-    psi_cell,
-    SQRT * B2 * Q1 + CURV * curvature_m.subs(U, u_face)
-    + CURV * PRES * Sp.subs({PSI: psi_cell, GG: SQRT**2}),
-    -Q1 * sp.Min(psi_cell, 0) * tan_delta,
-)
-assert sp.simplify(face_kernel[5] - (sp.Abs(half_trace_primitive) + sp.sqrt(sp.Abs(disc_primitive))).subs(
-    {Hh: Q1 / GG, Uu: u_face, PSI: psi_primitive.subs(Uu, u_face)}).subs(GG, SQRT**2)) == 0
-assert sp.simplify(cell_kernel[3] - Sf.subs({PSI: sp.Min(psi_cell, 0), sigma: -1})) == 0
-
-# %% [markdown]
-# ## The kernels the solver calls: geometry once per scene, then straight-line programs
-# The fused kernels above are the reference; the solver calls the same quantities written as
-# ``Program``s (derivation/program.py), in which everything that depends on ν alone is a
-# coefficient evaluated once per scene (1/g, α/g², √g b₁, …) and each step touches the fewest
-# and smallest arrays. v = √g ū₂ is the velocity they carry (ψ = v(αv/g² + 2ω) + √g b₁, the
-# face momentum q₁v, the fluxes over g); the local speed is (|T/2| + √|disc|) with the common
-# factor 1/g taken out. Each program is asserted equal to the fused kernel it replaces.
-
-# %%
-INV_SQRT, INV_G, ALPHA_G2, SQRT_B1, SQRT_B2, C_BETA, C_BETA_P, C_P = sp.symbols(
-    "inv_sqrt_g inv_g alpha_g2 sqrt_g_b1 sqrt_g_b2 c_beta c_beta_p c_p", real=True)
-SQRT_U = sp.Symbol("v", real=True)  # √g ū₂
-face_coefficients = (1 / SQRT**2, ALPHA / SQRT**4, SQRT * B1, -eps / (2 * SQRT**2))
-cell_coefficients = (1 / SQRT, ALPHA / SQRT**4, SQRT * B1, SQRT * B2, CURV * BB / SQRT**4,
-                     -eps * CURV * PRES * BB / (2 * SQRT**4))
-on_coefficients = dict(zip((INV_G, ALPHA_G2, SQRT_B1, C_P), face_coefficients)) | dict(
-    zip((INV_SQRT, ALPHA_G2, SQRT_B1, SQRT_B2, C_BETA, C_BETA_P), cell_coefficients))
-
-
-def _velocity_steps(p):
-    """q₁² and v = √2 q₁ m/√(q₁⁴ + max(q₁⁴, q₁,tol⁴)) = √g ū₂, desingularised."""
-    tol2 = p.let("tol2", TOL * TOL)
-    tol4 = p.let("tol4", tol2 * tol2)
-    q1sq = p.let("q1sq", Q1 * Q1)
-    q1p4 = p.let("q1p4", q1sq * q1sq)
-    D = p.let("D", q1p4 + sp.Max(q1p4, tol4))
-    r = p.let("r", sp.sqrt(p.let("r2", 2 / D)))
-    return q1sq, p.let("v", p.let("mq", M * Q1) * r)
-
-
-def _psi_steps(p, v):
-    """ψ = v(αv/g² + 2ω) + √g b₁ (2.33b)."""
-    two_omega = p.let("two_omega", 2 * omega)
-    return p.let("psi", (p.let("Av", ALPHA_G2 * v) + two_omega) * v + SQRT_B1)
-
-
-face_program = Program()
-_q1sq, _v = _velocity_steps(face_program)
-_m_f = face_program.let("m_f", Q1 * _v)
-_f1 = face_program.let("f1", INV_G * _m_f)
-_psi = _psi_steps(face_program, _v)
-_kpsi = face_program.let("kpsi", k * _psi)
-_p = face_program.let("p", C_P * _kpsi * _q1sq)
-_eoq = face_program.let("eoq", face_program.let("eo", eps * omega) * _q1sq)
-_f2 = face_program.let("f2", INV_G * (_v * (_m_f + _eoq)) + _p)
-# X = c/2 (c of the speeds): g × the half-trace is v − εq₁X, g² × the discriminant εq₁(εq₁X² − kψ).
-_kw = face_program.let("kw", omega * face_program.let("k1", k + 1) / 2)
-_X = face_program.let("X", face_program.let("kA", k * ALPHA_G2 / 2) * _v + _kw)
-_e = face_program.let("e", eps * Q1)
-_Y = face_program.let("Y", _e * _X)
-_T = face_program.let("T", sp.Abs(_Y - _v))
-_Z = face_program.let("Z", _e * (_kpsi - _Y * _X))
-_a = face_program.let("a", INV_G * (_T + sp.sqrt(sp.Abs(_Z))))
-face_program.returns(_v, _m_f, _f1, _f2, _p, _a)
-
-cell_velocity_program = Program()
-_q1sq, _v = _velocity_steps(cell_velocity_program)
-cell_velocity_program.returns(cell_velocity_program.let("u", INV_SQRT * _v), _v)
-
-cell_program = Program()
-_q1sq = cell_program.let("q1sq", Q1 * Q1)
-_psi = _psi_steps(cell_program, SQRT_U)
-_curv = cell_program.let("curv", C_BETA * SQRT_U * (M + cell_program.let("two_eo", 2 * eps * omega) * _q1sq))
-_pres = cell_program.let("pres", cell_program.let("kb", C_BETA_P * (k + 1)) * _psi * _q1sq)
-_S = cell_program.let("S", SQRT_B2 * Q1 + _curv + _pres)
-_friction = cell_program.let("friction", cell_program.let("ntan", -tan_delta) * Q1 * sp.Min(_psi, 0))
-cell_program.returns(_psi, _S, _friction)
-
-momentum_program = Program()
-_c = momentum_program.let("c", 2 * eps * omega)
-momentum_program.returns(momentum_program.let("R", Q2dot - _c * Q1 * Q1dot))
-
-
-def _same(program_output, reference):
-    """Equal once the coefficients are the geometry's; max(q₁⁴, q₁,tol⁴) > 0 is one positive symbol."""
-    positive = sp.Symbol("max_q1_tol", positive=True)
-    on_max = {sp.Max(Q1**4, TOL**4): positive}
-    difference = program_output.subs(on_coefficients).subs(on_max) - reference.subs(on_max)
-    return sp.simplify(difference) == 0 or sp.simplify(sp.expand(difference)) == 0
-
-
-_face_reference = (SQRT * face_kernel[0], *face_kernel[1:])
-assert all(_same(out, ref) for out, ref in zip(face_program.outputs, _face_reference)), "face_state"
-assert _same(cell_velocity_program.outputs[0], u_face) and _same(cell_velocity_program.outputs[1], SQRT * u_face)
-_on_v = {SQRT_U: SQRT * u_face}
-assert all(_same(out.subs(_on_v), ref) for out, ref in zip(cell_program.outputs, cell_kernel[1:])), "cell_terms"
-assert sp.expand(momentum_program.outputs - momentum_tendency) == 0
-
-# %% [markdown]
 # ## What the solver evaluates
 # Fluxes and sources take the per-cell geometry (g, √g, α, β, b₁, b₂) as inputs, computed once per
 # scene; σ is the sign of the mass flux.
 
 # %%
 SQRTG = SQRT
+B2 = sp.Symbol("b2", real=True)
 speeds = (sp.Min(root_large, root_small), sp.Max(root_large, root_small))
 EXPORTS = [
     ("velocity_from_state", u_of_q, (Q1, Q2, GG, eps, omega),
@@ -528,8 +404,6 @@ EXPORTS = [
     ("flux_pressure_m", flux_pressure_m, (Q1, GG, PSI, eps, k), "Pressure part of the momentum flux of (4.3)."),
     ("source_curvature_m", curvature_m, (U, M, Q1, SQRT, BB, eps, omega),
      "Curvature source of (4.3) in m: βū₂(m + 2εωq₁²)/g^{3/2}."),
-    ("momentum_tendency", momentum_program, (Q1dot, Q2dot, Q1, eps, omega),
-     "dm/dt from dq₁/dt, dq₂/dt: m = q₂ − εωq₁², (4.1)."),
     ("q2_from_momentum", q2_of_m, (M, Q1, eps, omega), "q₂ = m + εωq₁², (4.1b)."),
     ("velocity_from_momentum", velocity_desingularised, (Q1, M, SQRT, TOL),
      "ū₂ = m/(√g q₁), desingularised for q₁ < q₁,tol (Kurganov & Petrova 2007)."),
@@ -537,19 +411,5 @@ EXPORTS = [
     ("mass_from_vertical_extent", SQRT * Hh, (Hh, SQRT), "q₁ = gh = √g H with H = √g h, (4.1a), (2.20)."),
     ("mass_from_depth", GG * Hh, (Hh, GG), "q₁ = gh, (4.1a)."),
     ("depth_from_mass", Q1 / GG, (Q1, GG), "h = q₁/g, (4.1a)."),
-    ("face_coefficients", face_coefficients, (SQRT, B1, ALPHA, eps),
-     "The face geometry of ``face_state``, once per scene: (1/g, α/g², √g b₁, −ε/(2g))."),
-    ("cell_coefficients", cell_coefficients, (SQRT, B1, B2, BB, ALPHA, eps, CURV, PRES),
-     "The cell geometry of ``cell_velocity`` and ``cell_terms``, once per scene: (1/√g, α/g², √g b₁, "
-     "√g b₂, c_curv β/g², −ε c_curv c_pres β/(2g²))."),
-    ("cell_velocity", cell_velocity_program, (Q1, M, INV_SQRT, TOL),
-     "In a cell (q₁, m): ū₂ = m/(√g q₁) desingularised, and v = √g ū₂."),
-    ("face_state", face_program, (Q1, M, INV_G, ALPHA_G2, SQRT_B1, C_P, eps, omega, k, TOL),
-     "At a face state (q₁, m), with the ``face_coefficients``: v = √g ū₂, m re-formed as q₁v, the "
-     "mass flux, the momentum flux, its pressure part and the local speed bound, (4.2)–(4.3)."),
-    ("cell_terms", cell_program, (Q1, M, SQRT_U, ALPHA_G2, SQRT_B1, SQRT_B2, C_BETA, C_BETA_P, eps, omega, k, tan_delta),
-     "In a cell (q₁, m, v = √g ū₂), with the ``cell_coefficients``: ψ (2.33b), the sources of (4.3) but "
-     "friction (gravity, curvature × c_curv, pressure × c_curv c_pres) and the friction bound "
-     "q₁|min(ψ, 0)| tan δ."),
     ("vertical_extent", Q1 / SQRT, (Q1, SQRT), "H = √g h = q₁/√g, (2.20)."),
 ]

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from regolith_ref._generated import balance, geometry, statics
+from regolith_ref._generated import balance, geometry, kernels, statics
 from regolith_ref.body import Body
 
 
@@ -39,7 +39,7 @@ class Grid:
     k_active: np.ndarray  # 0 with pressure off
     k_passive: np.ndarray
     shedding: np.ndarray  # bool (B, 1)
-    # The kernels' geometry (balance.face_coefficients, balance.cell_coefficients), once per scene;
+    # The kernels' geometry (kernels.face_coefficients, kernels.cell_coefficients), once per scene;
     # curvature off zeroes α (so α/g²) and the β coefficients, pressure off c_beta_p and k.
     inv_g_face: np.ndarray
     alpha_g2_face: np.ndarray
@@ -107,8 +107,8 @@ def build_grid(scenes):
     epsilon = column(lambda b, s: s.epsilon)
     curvature = column(lambda b, s: 1.0 if s.curvature else 0.0)
     pressure = column(lambda b, s: 1.0 if s.pressure else 0.0)
-    face = balance.face_coefficients(sqrt_g_face, b1_face, alpha, epsilon)
-    cell = balance.cell_coefficients(sqrt_g, b1, b2, beta, alpha, epsilon, curvature, pressure)
+    face = kernels.face_coefficients(sqrt_g_face, b1_face, alpha, epsilon)
+    cell = kernels.cell_coefficients(sqrt_g, b1, b2, beta, alpha, epsilon, curvature, pressure)
     return Grid(
         **equilibrium,
         cells=cells, dnu=dnu, nu=nu, nu_face=nu_face,

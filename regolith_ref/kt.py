@@ -9,7 +9,7 @@ with q^∓ the limited piecewise-linear reconstructions from the left/right cell
 variables the diffusion acts on (m rather than q₂, so a layer at rest is not pushed), and a_{j+½} the
 largest spectral radius of ∂F/∂q at q^± (generated bound |T/2| + √|disc|, real or complex
 speeds). The flux depends on ν through g, b₁: it is evaluated with the face geometry, whose
-coefficients the grid holds (``balance.face_state`` and ``balance.cell_terms`` are straight-line
+coefficients the grid holds (``kernels.face_state`` and ``kernels.cell_terms`` are straight-line
 generated programs, derivation/program.py).
 
 The state is carried as (q₁, m) with m = q₂ − εωq₁² (derivation/balance.py): dm/dt follows from
@@ -35,7 +35,7 @@ from typing import NamedTuple
 import numpy as np
 
 from regolith_ref import balanced, mixture
-from regolith_ref._generated import balance
+from regolith_ref._generated import balance, kernels
 from regolith_ref.stencils import ahead, behind, central_flux, faces, slopes
 
 
@@ -121,10 +121,10 @@ def holding_ratio(q1, m, grid, q1_tol):
 def _cell_terms(q1, m, grid, q1_tol):
     """(ū₂, the faces' Δν ∂ū₂/∂ν, ψ, S, f, k) of every cell: velocity, (2.33b), the sources of
     (4.3) but friction, the friction bound and the earth-pressure factor (2.38)."""
-    u, v = balance.cell_velocity(q1, m, grid.inv_sqrt_g, q1_tol)
+    u, v = kernels.cell_velocity(q1, m, grid.inv_sqrt_g, q1_tol)
     du_cell, du_face = stretching(u, m != 0.0)
     k = _earth_pressure(grid, du_cell)
-    psi, S, friction = balance.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
+    psi, S, friction = kernels.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
                                           grid.c_beta_p, grid.epsilon, grid.omega_coriolis, k, grid.tan_delta)
     return u, du_face, psi, S, friction, k
 
@@ -174,7 +174,7 @@ def _face_fluxes(q1, m, u, du_face, rest, grid, numerics, q1_tol, q3, eta, cell)
         if limiter == "none":  # a limited slope is 0 beside a resting neighbour: the faces are at rest already
             m_f = np.where(rest & rest_r, 0.0, m_f)
     k_face = _earth_pressure(grid, du_face)
-    v_f, m_f, f1, f2, p, a_f = balance.face_state(q1_f, m_f, grid.inv_g_face, grid.alpha_g2_face, grid.sqrt_g_b1_face,
+    v_f, m_f, f1, f2, p, a_f = kernels.face_state(q1_f, m_f, grid.inv_g_face, grid.alpha_g2_face, grid.sqrt_g_b1_face,
                                                   grid.c_p_face, grid.epsilon, grid.omega_coriolis, k_face, q1_tol)
     a = np.maximum(a_f[0], a_f[1])
     sides = [f1, f2]
@@ -218,7 +218,7 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
     if source is not None:
         L1 = L1 + source[0]
         L2 = L2 + source[1]
-    R = balance.momentum_tendency(L1, L2, q1, grid.epsilon, grid.omega_coriolis)
+    R = kernels.momentum_tendency(L1, L2, q1, grid.epsilon, grid.omega_coriolis)
     L3 = None
     if q3 is not None:
         L3 = (behind(H3) - H3) / grid.dnu

@@ -185,7 +185,7 @@ def main(argv=None):
                 "(≈ 0.5–0.8 µs for an operation on 10³ elements) over ≈ 180 calls per stage; in a batch, the "
                 "elements those calls touch (≈ 0.5 ns per element-operation, ≈ 200 element-operations per cell "
                 "and stage). What was done about each: the geometry of every kernel (1/g, α/g², √g b₁, …) is "
-                "evaluated once per scene (`balance.face_coefficients`, `cell_coefficients`); the face and cell "
+                "evaluated once per scene (`kernels.face_coefficients`, `cell_coefficients`); the face and cell "
                 "kernels are straight-line programs (derivation/program.py) that multiply the smallest arrays "
                 "first and drop each temporary after its last use, so a block's working set stays in cache; "
                 "q₁ and m are reconstructed as one stacked array; the limiter's θ = 1 path is the two-argument "

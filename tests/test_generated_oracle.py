@@ -55,7 +55,7 @@ BASE = {
     "alpha": _floats(1e-3, 1e3), "m": _floats(-10.0, 10.0), "L1": _floats(-10.0, 10.0),
     "L2": _floats(-10.0, 10.0), "q1_tol": _floats(1e-12, 1e-3), "eta": _floats(0.0, 1.0), "C": _floats(-5.0, 5.0),
     "Phi": _floats(0.0, 1.0), "F1": _floats(-10.0, 10.0),  # §5: small fraction, face mass flux
-    # the kernels' geometry coefficients (balance.face_coefficients, cell_coefficients), v = √g ū₂
+    # the kernels' geometry coefficients (kernels.face_coefficients, cell_coefficients), v = √g ū₂
     "inv_sqrt_g": _floats(0.3, 100.0), "inv_g": _floats(0.1, 1e4), "alpha_g2": _floats(1e-3, 1e7),
     "sqrt_g_b1": _signed(-15.0, 3.0), "sqrt_g_b2": _floats(-10.0, 10.0), "c_beta": _floats(-5e3, 5e3),
     "c_beta_p": _floats(-5e2, 5e2), "c_p": _floats(-5e2, 0.0), "v": _floats(-30.0, 30.0),

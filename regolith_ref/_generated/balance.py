@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "static_homogeneous", "static_forcing", "static_depth_parts", "yield_drive", "coulomb_limit_forcing", "equipotential_axis_parts", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "momentum_tendency", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "vertical_extent"]
+__all__ = ["velocity_from_state", "flux_mass", "flux_momentum", "source_friction", "source_gravity", "source_curvature", "source_pressure", "wave_speeds", "wave_speed_bound", "basal_pressure", "hyperbolicity_discriminant", "equipotential_depth", "equipotential_homogeneous", "equipotential_particular", "equipotential_depth_parts", "static_homogeneous", "static_forcing", "static_depth_parts", "yield_drive", "coulomb_limit_forcing", "equipotential_axis_parts", "equipotential_constant", "mixture_flux", "small_flux", "big_speed_factor", "flux_mass_m", "flux_transport_m", "flux_pressure_m", "source_curvature_m", "q2_from_momentum", "velocity_from_momentum", "momentum_from_velocity", "mass_from_vertical_extent", "mass_from_depth", "depth_from_mass", "vertical_extent"]
 
 
 def velocity_from_state(q1, q2, g, epsilon, omega):
@@ -294,17 +294,6 @@ def source_curvature_m(u, m, q1, sqrt_g, beta_, epsilon, omega):
     return beta_*u*(2*epsilon*omega*q1**2 + m)/((sqrt_g)*(sqrt_g)*(sqrt_g))
 
 
-def momentum_tendency(L1, L2, q1, epsilon, omega):
-    """dm/dt from dq₁/dt, dq₂/dt: m = q₂ − εωq₁², (4.1).
-
-    Operations: 5.
-    """
-    c = 2*epsilon*omega
-    R = L2 - L1*c*q1
-    del c
-    return R
-
-
 def q2_from_momentum(m, q1, epsilon, omega):
     """q₂ = m + εωq₁², (4.1b).
 
@@ -352,122 +341,6 @@ def depth_from_mass(q1, g):
     Operations: 1.
     """
     return q1/g
-
-
-def face_coefficients(sqrt_g, b1, alpha, epsilon):
-    """The face geometry of ``face_state``, once per scene: (1/g, α/g², √g b₁, −ε/(2g)).
-
-    Operations: 8.
-    """
-    _x0 = (1/((sqrt_g)*(sqrt_g)))
-    return (_x0, alpha/((sqrt_g)*(sqrt_g)*(sqrt_g)*(sqrt_g)), b1*sqrt_g, -1/2*_x0*epsilon)
-
-
-def cell_coefficients(sqrt_g, b1, b2, beta_, alpha, epsilon, c_curv, c_pres):
-    """The cell geometry of ``cell_velocity`` and ``cell_terms``, once per scene: (1/√g, α/g², √g b₁, √g b₂, c_curv β/g², −ε c_curv c_pres β/(2g²)).
-
-    Operations: 12.
-    """
-    _x0 = (1/((sqrt_g)*(sqrt_g)*(sqrt_g)*(sqrt_g)))
-    _x1 = _x0*beta_*c_curv
-    return (sqrt_g**(-1.0), _x0*alpha, b1*sqrt_g, b2*sqrt_g, _x1, -1/2*_x1*c_pres*epsilon)
-
-
-def cell_velocity(q1, m, inv_sqrt_g, q1_tol):
-    """In a cell (q₁, m): ū₂ = m/(√g q₁) desingularised, and v = √g ū₂.
-
-    Operations: 12.
-    """
-    tol2 = q1_tol**2
-    tol4 = tol2**2
-    del tol2
-    q1sq = q1**2
-    q1p4 = q1sq**2
-    del q1sq
-    D = q1p4 + numpy.maximum(q1p4, tol4)
-    del q1p4, tol4
-    r2 = 2/D
-    del D
-    r = numpy.sqrt(r2)
-    del r2
-    mq = m*q1
-    v = mq*r
-    del mq, r
-    u = inv_sqrt_g*v
-    return (u, v)
-
-
-def face_state(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol):
-    """At a face state (q₁, m), with the ``face_coefficients``: v = √g ū₂, m re-formed as q₁v, the mass flux, the momentum flux, its pressure part and the local speed bound, (4.2)–(4.3).
-
-    Operations: 46.
-    """
-    tol2 = q1_tol**2
-    tol4 = tol2**2
-    del tol2
-    q1sq = q1**2
-    q1p4 = q1sq**2
-    D = q1p4 + numpy.maximum(q1p4, tol4)
-    del q1p4, tol4
-    r2 = 2/D
-    del D
-    r = numpy.sqrt(r2)
-    del r2
-    mq = m*q1
-    v = mq*r
-    del mq, r
-    m_f = q1*v
-    f1 = inv_g*m_f
-    two_omega = 2*omega
-    Av = alpha_g2*v
-    psi = sqrt_g_b1 + v*(Av + two_omega)
-    del Av, two_omega
-    kpsi = k*psi
-    del psi
-    p = c_p*kpsi*q1sq
-    eo = epsilon*omega
-    eoq = eo*q1sq
-    del eo, q1sq
-    f2 = inv_g*v*(eoq + m_f) + p
-    del eoq
-    k1 = k + 1
-    kw = (1/2)*k1*omega
-    del k1
-    kA = (1/2)*alpha_g2*k
-    X = kA*v + kw
-    del kA, kw
-    e = epsilon*q1
-    Y = X*e
-    T = abs(Y - v)
-    Z = e*(kpsi - X*Y)
-    del X, Y, e, kpsi
-    a = inv_g*(T + numpy.sqrt(abs(Z)))
-    del T, Z
-    return (v, m_f, f1, f2, p, a)
-
-
-def cell_terms(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta):
-    """In a cell (q₁, m, v = √g ū₂), with the ``cell_coefficients``: ψ (2.33b), the sources of (4.3) but friction (gravity, curvature × c_curv, pressure × c_curv c_pres) and the friction bound q₁|min(ψ, 0)| tan δ.
-
-    Operations: 23.
-    """
-    q1sq = q1**2
-    two_omega = 2*omega
-    Av = alpha_g2*v
-    psi = sqrt_g_b1 + v*(Av + two_omega)
-    del Av, two_omega
-    two_eo = 2*epsilon*omega
-    curv = c_beta*v*(m + q1sq*two_eo)
-    del two_eo
-    kb = c_beta_p*(k + 1)
-    pres = kb*psi*q1sq
-    del kb, q1sq
-    S = curv + pres + q1*sqrt_g_b2
-    del curv, pres
-    ntan = -tan_delta
-    friction = ntan*q1*numpy.minimum(0, psi)
-    del ntan
-    return (psi, S, friction)
 
 
 def vertical_extent(q1, sqrt_g):

@@ -2,7 +2,7 @@
 
 The oracle test checks each generated source against a 50-digit evaluation of its own SymPy
 expression. Here the residual is rebuilt from the *solver's* kernels instead — the relative
-momentum form of balance.py (flux_mass_m, flux_transport_m + flux_pressure_m, the m-form sources)
+momentum form of derivation/balance.py (flux_mass_m, flux_transport_m + flux_pressure_m, the m-form sources)
 with each physics switch applied the way regolith_ref/grid.py applies it — and differentiated by
 complex step, f′(x) = Im f(x + iη)/η, which has no subtractive cancellation, so it is exact to
 rounding. Agreement to a few ulps of the terms' magnitude shows that the manufactured model is

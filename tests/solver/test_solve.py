@@ -156,7 +156,7 @@ def test_pressure_switch_removes_exactly_the_pressure_terms():
     on, off = (tendencies(r.state.q1, r.state.m, r.grid, r.stepper.numerics, r.state.q1_tol) for r in (run_on, run_off))
     assert np.array_equal(on.L1, off.L1)  # at rest no mass moves either way
     grid = run_on.grid
-    # The cell kernel carries √g b₂ as one coefficient (balance.cell_coefficients), so the gravity
+    # The cell kernel carries √g b₂ as one coefficient (kernels.cell_coefficients), so the gravity
     # source is q₁·(√g b₂) to the bit; that coefficient is √g b₂ to rounding.
     assert np.allclose(grid.sqrt_g_b2, grid.sqrt_g * grid.b2, rtol=4 * np.finfo(float).eps, atol=0.0)
     assert np.all(off.R == balance.source_gravity(run_on.state.q1, 1.0, grid.sqrt_g_b2))
