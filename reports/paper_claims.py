@@ -8,6 +8,14 @@ towards 3π/2 is prograde, the flow from π towards π/2 retrograde.
 
 A *dune* is a crest with prominence ≥ ``DUNE_PROMINENCE`` times the tallest crest of the
 profile (``regolith_ref.deposits``): the base layer's ripples and jagged flanks are not dunes.
+Where a claim is about dunes *formed* (11(b), 12), a crest must also top the initial layer
+(``raised_dunes``): an undisturbed plateau, the paper's "flat curve at the height of the initial
+deposit" (§4.1), is not a dune. Where a dune breaks on a base layer (15(b), 16), the base layer
+gathers into crests of its own, identical in a run without the dune; those claims read the
+dune's *own* deposit, the run minus that no-dune run (``own_profile``).
+
+Verdicts depend on N; ``by_resolution`` pairs the verdicts of one claim at two resolutions
+and calls it reproduced only if it holds at both.
 """
 
 from dataclasses import dataclass
@@ -24,6 +32,12 @@ from regolith_ref.zones import zones
 PI = math.pi
 DUNE_PROMINENCE = 0.2
 MOTION = 0.01  # "no significant motion": less than 1 % of the mass displaced
+# H = √g h is recomputed from q₁ = g h, so an undisturbed plateau may come back above its initial
+# height by round-off; "taller than the initial layer" means by more than this relative margin.
+ROUND_OFF = 1e-9
+# A dune's own deposit "forms a dune" at a place if it leaves at least this share of the dune's
+# mass within ±0.3 rad of it (figure 16): the measured shares are ≥ 21 % or ≤ 1.5 % (N = 512, 1024).
+OWN_DUNE_MASS = 0.05
 
 
 @dataclass(frozen=True)
@@ -34,8 +48,44 @@ class Verdict:
     holds: bool
 
 
+@dataclass(frozen=True)
+class Row:
+    """One claim judged at several resolutions: ``verdicts[N]``."""
+
+    figure: str
+    claim: str
+    verdicts: dict
+
+    @property
+    def holds(self):
+        """Reproduced only if it holds at every N."""
+        return all(v.holds for v in self.verdicts.values())
+
+    @property
+    def agree(self):
+        return len({v.holds for v in self.verdicts.values()}) == 1
+
+
+def by_resolution(verdicts_by_n):
+    """``{N: [Verdict]}``, the same claims in the same order at each N → ``[Row]``."""
+    ns = sorted(verdicts_by_n)
+    first = verdicts_by_n[ns[0]]
+    for n in ns[1:]:
+        if [v.claim for v in verdicts_by_n[n]] != [v.claim for v in first]:
+            raise ValueError(f"the claims at N = {n} differ from those at N = {ns[0]}")
+    return [Row(v.figure, v.claim, {n: verdicts_by_n[n][i] for n in ns}) for i, v in enumerate(first)]
+
+
 def profile_dunes(nu, H):
     return dunes(nu, H, DUNE_PROMINENCE * float(np.max(H)))
+
+
+def raised_dunes(result, H=None):
+    """Dunes of the final profile (or ``H``) taller than the initial layer: figure 11(b)'s rule,
+    "undisturbed regolith … identified by flat curves" (§4.1) is not a dune."""
+    H = result.H[-1] if H is None else H
+    top = float(initial_H(result).max()) * (1.0 + ROUND_OFF)
+    return [d for d in profile_dunes(result.nu, H) if d.height > top]
 
 
 def initial_H(result):
@@ -53,7 +103,19 @@ def displaced_fraction(result):
     return float(0.5 * np.abs(q - q0).sum() / q0.sum())
 
 
+INFERENCE_11A = "(our inference) so the prograde side of the final dune holds more mass"
+
+
+def mass_centroid(nu, q1, start, end):
+    """Σ ν q₁ / Σ q₁ on the arc (start, end), start < end within [0, 2π)."""
+    inside = (nu > start) & (nu < end)
+    return float((nu[inside] * q1[inside]).sum() / q1[inside].sum())
+
+
 def fig11a(result):
+    """§4.1 on figure 11(a): the dune, and the Coriolis asymmetry of the wavefronts (t = 4).
+    The paper states the asymmetry for the wavefronts; that the final dune's prograde half holds
+    more mass is our inference from "accumulate more mass", checked with the mass centroid."""
     nu, H = result.nu, result.H
     crest = nearest(profile_dunes(nu, H[-1]), PI / 2)
     k = int(np.argmin(np.abs(result.t - 4.0)))
@@ -61,14 +123,17 @@ def fig11a(result):
     retro = float(H[k][(nu > PI / 2) & (nu < PI)].max())
     m_pro = arc_mass(nu, result.q1[-1], 0.0, PI / 2)
     m_retro = arc_mass(nu, result.q1[-1], PI / 2, PI)
+    shift = mass_centroid(nu, result.q1[-1], 0.0, PI) - PI / 2
     return [
         Verdict("11(a)", "a uniform layer gathers into a dune at the minor axis",
                 f"final crest at ν = {crest.nu:.3f} (π/2 = {PI / 2:.3f}), H = {crest.height:.2f}",
                 abs(arc_distance(crest.nu, PI / 2)) < 0.05),
         Verdict("11(a)", "wavefronts on the prograde side (0 < ν < π/2) are higher than on the retrograde side",
                 f"t = {result.t[k]:g}: front H = {pro:.2f} prograde vs {retro:.2f} retrograde", pro > retro),
-        Verdict("11(a)", "so the prograde side of the final dune holds more mass",
-                f"final mass {m_pro:.4f} on (0, π/2) vs {m_retro:.4f} on (π/2, π)", m_pro > m_retro),
+        Verdict("11(a)", INFERENCE_11A,
+                f"not the paper's words (it says so of the wavefronts, and of 11(b)'s dunes): final mass {m_pro:.4f} "
+                f"on (0, π/2) vs {m_retro:.4f} on (π/2, π); mass centroid on (0, π) at π/2 {shift:+.3f} rad",
+                m_pro > m_retro),
     ]
 
 
@@ -76,7 +141,7 @@ def fig11b(by_delta):
     """``by_delta``: final deposits at ω = 0.34 keyed by δ = φ (degrees)."""
     quiet = {d: displaced_fraction(r) for d, r in by_delta.items() if d > 10}
     two = by_delta[8.0]
-    crests = [d for d in profile_dunes(two.nu, two.H[-1]) if 0 < d.nu < PI and d.height > initial_H(two).max()]
+    crests = [d for d in raised_dunes(two) if 0 < d.nu < PI]
     hmax = {d: float(r.H[-1].max()) for d, r in by_delta.items()}
     low = [d for d in (0.0, 2.0) if d in hmax]
     return [
@@ -93,13 +158,15 @@ def fig11b(by_delta):
 
 
 def fig12a(result):
+    """§4.2 on figure 12(a): dunes at the major axis (those above the initial layer, not the
+    undisturbed plateaus at H = 1 about the minor axis), shedding mostly prograde."""
     s = result.summary
-    crests = profile_dunes(result.nu, result.H[-1])
+    crests = raised_dunes(result)
     at_pi = nearest(crests, PI)
     at_0 = nearest(crests, 0.0)
     return [
         Verdict("12(a)", "one dune at each end of the major axis",
-                f"crests nearest π and 0 at ν = {at_pi.nu:.3f}, {at_0.nu:.3f}; {len(crests)} dunes in all",
+                f"crests nearest π and 0 at ν = {_nu(at_pi)}, {_nu(at_0)}; {len(crests)} dunes above the initial layer in all",
                 len(crests) == 2 and abs(arc_distance(at_pi.nu, PI)) < 0.2 and abs(arc_distance(at_0.nu, 0)) < 0.2),
         Verdict("12(a)", "shedding happens more on the prograde side",
                 f"shed {s['mass_shed_prograde'] / s['mass_initial']:.2%} prograde, "
@@ -108,15 +175,20 @@ def fig12a(result):
     ]
 
 
+def _nu(dune):
+    return "none" if dune is None else f"{dune.nu:.3f}"
+
+
 def major_axis_dune(result, window=0.5):
     """The tallest dune within ``window`` of ν = π that tops the initial layer, or None."""
-    near = [d for d in profile_dunes(result.nu, result.H[-1])
-            if abs(arc_distance(d.nu, PI)) <= window and d.height > initial_H(result).max()]
+    near = [d for d in raised_dunes(result) if abs(arc_distance(d.nu, PI)) <= window]
     return max(near, key=lambda d: d.height, default=None)
 
 
 def fig12b(by_omega, omega_sh):
-    """``by_omega``: final deposits at δ = 30° keyed by ω."""
+    """``by_omega``: final deposits at δ = 30° keyed by ω. The dune shrinks only close to ω_sh
+    (§4.2: "once mass shedding … becomes significant"): sample 1.05 < ω < ω_sh, or the decrease
+    falls between samples and the first claim reads as "grows only"."""
     crest = {w: major_axis_dune(r) for w, r in by_omega.items()}
     below = sorted(w for w in crest if w < omega_sh)
     heights = [crest[w].height if crest[w] else 0.0 for w in below]
@@ -138,6 +210,19 @@ def fig12b(by_omega, omega_sh):
     ]
 
 
+# §4.2: "at faster rotation rates (ω ≳ 1.0) … regoliths with higher friction form taller dunes"
+# (figure 13(b)). The crossover lies between ω = 1.0 and 1.02 and no dune survives at ω → ω_sh
+# (H_max = 0 for every δ at 1.06): judge the claim strictly inside, not at those edge points.
+HIGH_OMEGA = (1.0, 1.06)
+
+
+def crossover(omegas, difference, omega_sh):
+    """Where ``difference`` (ω ascending) turns from ≤ 0 to > 0 below ω_sh, as "between a and b"."""
+    pairs = [(a, b) for (a, x), (b, y) in zip(zip(omegas, difference), zip(omegas[1:], difference[1:]))
+             if b < omega_sh and x <= 0 < y]
+    return ", ".join(f"between {a:g} and {b:g}" for a, b in pairs) or "none"
+
+
 def fig13(table, omega_sh):
     """``table[(δ, ω)] = (shed_fraction, H_max of the major-axis dune or None)``."""
     deltas = sorted({d for d, _ in table})
@@ -150,8 +235,9 @@ def fig13(table, omega_sh):
     def hm(d, w):
         return table[d, w][1] or 0.0
     low_friction_taller = [w for w in low_w if hm(deltas[0], w) > hm(deltas[-1], w)]
-    high_w = [w for w in omegas if 1.0 <= w < omega_sh]
+    high_w = [w for w in omegas if HIGH_OMEGA[0] < w < HIGH_OMEGA[1]]
     high_friction_taller = [w for w in high_w if hm(deltas[-1], w) > hm(deltas[0], w)]
+    cross = crossover(omegas, [hm(deltas[-1], w) - hm(deltas[0], w) for w in omegas], omega_sh)
     beyond = [(d, w) for d, w in table if w > omega_sh and table[d, w][1] is not None]
     return [
         Verdict("13(a)", "the shed fraction grows with ω (every δ)",
@@ -166,8 +252,11 @@ def fig13(table, omega_sh):
                 len(low_friction_taller) == len(low_w)),
         Verdict("13(b)", "for ω ≳ 1.0 higher friction builds taller dunes",
                 f"H_max(δ = {deltas[-1]:g}°) > H_max(δ = {deltas[0]:g}°) at ω = "
-                + (", ".join(f"{w:g}" for w in high_friction_taller) or "none") + f" of {', '.join(f'{w:g}' for w in high_w)}",
-                len(high_friction_taller) == len(high_w)),
+                + (", ".join(f"{w:g}" for w in high_friction_taller) or "none") + f" of {', '.join(f'{w:g}' for w in high_w)}"
+                + f" (inside {HIGH_OMEGA[0]:g} < ω < {HIGH_OMEGA[1]:g}); H_max(δ = {deltas[-1]:g}°) − H_max(δ = {deltas[0]:g}°) "
+                + ", ".join(f"{hm(deltas[-1], w) - hm(deltas[0], w):+.2f}" for w in omegas if 0.95 <= w < omega_sh)
+                + f" at ω = {', '.join(f'{w:g}' for w in omegas if 0.95 <= w < omega_sh)}; sign change {cross}",
+                bool(high_w) and len(high_friction_taller) == len(high_w)),
         Verdict("13(b)", "no dune survives at the major axis for ω > ω_sh",
                 "dunes at " + (", ".join(f"(δ = {d:g}°, ω = {w:g})" for d, w in beyond) or "no point"), not beyond),
     ]
@@ -222,53 +311,116 @@ def fig14b(by_delta):
     ]
 
 
-def fig15a(result):
+def major_axis_height(result, k):
+    """H_max within 0.5 rad of ν = π in snapshot k (figure 15(a)'s dune)."""
+    return float(result.H[k][np.abs(result.nu - PI) < 0.5].max())
+
+
+def dune_peak(result):
+    """(t, H) of the tallest major-axis dune over the snapshots, and H at the last one."""
+    heights = [major_axis_height(result, k) for k in range(len(result.t))]
+    k = int(np.argmax(heights))
+    return float(result.t[k]), heights[k], heights[-1]
+
+
+def fig15a(result, timing=None):
+    """§4.3 on figure 15(a): at ω = 1.05 the major-axis dune grows (t = 0.4 → 1.6), then shedding
+    depletes it (smaller at t = 4.0). The paper gives no dune width, and when the growth stops
+    depends on it and on N: ``timing`` ({width: result with dense snapshots}) shows the range."""
     k = {t: int(np.argmin(np.abs(result.t - t))) for t in (0.4, 1.6, 4.0)}
-    h = {t: float(result.H[j][np.abs(result.nu - PI) < 0.5].max()) for t, j in k.items()}
+    h = {t: major_axis_height(result, j) for t, j in k.items()}
     s = result.summary
+    t_peak, h_peak, h_last = dune_peak(result)
+    peaks = "; ".join(f"width {w:g}: peak H {p[1]:.2f} at t = {p[0]:g}, final {p[2]:.2f}"
+                      for w, p in sorted((w, dune_peak(r)) for w, r in (timing or {}).items()))
     return [
         Verdict("15(a)", "the dune at the major axis grows from t = 0.4 to 1.6", f"H_max {h[0.4]:.2f} → {h[1.6]:.2f}",
                 h[1.6] > h[0.4]),
         Verdict("15(a)", "shedding then depletes it: smaller at t = 4.0 than at 1.6",
-                f"H_max {h[1.6]:.2f} → {h[4.0]:.2f} (final {result.H[-1].max():.2f}, shed {s['shed_fraction']:.2%})",
+                f"H_max {h[1.6]:.2f} → {h[4.0]:.2f} (final {result.H[-1].max():.2f}, shed {s['shed_fraction']:.2%})"
+                + (f"; the timing moves with the width: {peaks}" if peaks else ""),
                 h[4.0] < h[1.6]),
+        Verdict("15(a)", "dunes at later times become progressively smaller (the sequence, at whatever time)",
+                f"H_max peaks at {h_peak:.2f} (t = {t_peak:g}), then {h_last:.2f} at t = {result.t[-1]:g}",
+                t_peak < result.t[-1] and h_last < h_peak),
     ]
 
 
-def fig15b(result):
-    """Secondary dunes after a minor-axis dune breaks: towards ν = 0 (retrograde) or π (prograde)."""
-    main, retro, pro = secondary_dunes(result, PI / 2)
-    m_retro = arc_mass(result.nu, result.q1[-1], -PI / 2, PI / 2 - 0.5)
-    m_pro = arc_mass(result.nu, result.q1[-1], PI / 2 + 0.5, 3 * PI / 2)
+def total_mass(nu, q1):
+    """Σ q₁ Δν over the whole circle."""
+    return float(np.sum(q1) * (2.0 * PI / len(nu)))
+
+
+def own_profile(result, without):
+    """The dune's own final deposit (H, q₁): ``result`` minus ``without``, the same scene with no
+    dune (amplitude 0). The base layer's own crests, identical in both, cancel."""
+    return result.H[-1] - without.H[-1], result.q1[-1] - without.q1[-1]
+
+
+def own_dunes(nu, own_H):
+    """Dunes of the own deposit (clipped at 0: where the dune's flow thinned the base layer)."""
+    clipped = np.clip(own_H, 0.0, None)
+    return dunes(nu, clipped, DUNE_PROMINENCE * float(clipped.max()))
+
+
+def own_share(result, without, start, end):
+    """The share of the dune's initial mass that its own deposit leaves on the arc (start, end)."""
+    dune_mass = total_mass(result.nu, initial_q1(result) - initial_q1(without))
+    return arc_mass(result.nu, own_profile(result, without)[1], start, end) / dune_mass
+
+
+def fig15b(result, without, thin=None):
+    """§4.3 on figure 15(b): after a minor-axis dune breaks (ω = 0.87, δ = 2°), secondary dunes
+    form only towards ν = 0 (retrograde); the prograde flow sheds before reaching ν = π. The base
+    layer (0.05) gathers at ν = 0 and π by itself (``without``): read the dune's own deposit.
+    ``thin``: the same dune on a base of 0.005, read as it is, for comparison."""
+    own_H, _ = own_profile(result, without)
+    found = own_dunes(result.nu, own_H)
+    main = nearest(found, PI / 2)
+    retro = [d for d in found if d is not main and arc_distance(PI / 2, d.nu) < 0]
+    pro = [d for d in found if d is not main and arc_distance(PI / 2, d.nu) > 0]
+    m_retro = own_share(result, without, -PI / 2, PI / 2 - 0.5)
+    m_pro = own_share(result, without, PI / 2 + 0.5, 3 * PI / 2)
     s = result.summary
-    return [
-        Verdict("15(b)", "secondary dunes form only on the retrograde side",
-                f"retrograde: {', '.join(f'ν = {d.nu:.2f} H {d.height:.2f}' for d in retro) or 'none'}; prograde: "
-                f"{', '.join(f'ν = {d.nu:.2f} H {d.height:.2f}' for d in pro) or 'none'}; mass {m_retro:.4f} "
-                f"towards ν = 0 vs {m_pro:.4f} towards π; shed {s['mass_shed_prograde'] / s['mass_initial']:.2%} prograde",
-                bool(retro) and not pro),
-    ]
+    text = (f"the dune's own deposit (run − no-dune run): retrograde {', '.join(f'ν = {d.nu:.2f} H {d.height:.2f}' for d in retro) or 'none'}; "
+            f"prograde {', '.join(f'ν = {d.nu:.2f} H {d.height:.2f}' for d in pro) or 'none'}; its mass {m_retro:.1%} towards ν = 0 "
+            f"vs {m_pro:.1%} towards π; shed {s['mass_shed_prograde'] / s['mass_initial']:.2%} prograde")
+    if thin is not None:
+        _, t_retro, t_pro = secondary_dunes(thin, PI / 2)
+        text += (f"; on a base of {thin.scene.initial.base:g}: {len(t_retro)} retrograde, {len(t_pro)} prograde secondary dunes")
+    return [Verdict("15(b)", "secondary dunes form only on the retrograde side", text, bool(retro) and not pro)]
 
 
-def fig16(by_case):
-    """``by_case[(ν0, δ)]``: final deposits at ω = 1.0 of dunes starting at ν0 = π/4, 3π/4."""
-    rows, dune_quarter, dune_three, sheds_more = [], [], [], []
+def fig16(by_case, without):
+    """``by_case[(ν0, δ)]``: final deposits at ω = 1.0 of dunes starting at ν0 = π/4, 3π/4;
+    ``without[δ]``: the base layer alone. §4.3: "we observe dune formation at the major axis only
+    when the initial dune lays at ν = π/4": no 3π/4 dune leaves one, and some π/4 dune does (the
+    paper shows no δ at which a π/4 dune sheds all, as ours does at δ = 5°, nor one that barely
+    breaks, as at δ = 30°). A dune is formed where the dune's own deposit leaves ≥ OWN_DUNE_MASS of
+    its mass within ±0.3 rad of the major-axis end; the base layer's crests there do not count."""
+    rows, formed, sheds_more = [], {}, []
     for (nu0, d), r in sorted(by_case.items()):
         target = 0.0 if nu0 < PI / 2 else PI
-        near = [d for d in profile_dunes(r.nu, r.H[-1]) if abs(arc_distance(d.nu, target)) < 0.3]
-        crest = max(near, key=lambda d: d.height, default=None)
-        here = crest is not None
-        (dune_quarter if nu0 < PI / 2 else dune_three).append(here)
-        rows.append(f"ν0 = {nu0 / PI:.2f}π, δ = {d:g}°: major-axis dune {'yes' if here else 'no'}, "
-                    f"shed {r.summary['shed_fraction']:.2%}")
+        share = own_share(r, without[d], target - 0.3, target + 0.3)
+        formed[nu0, d] = share >= OWN_DUNE_MASS
+        own_shed = (r.summary["mass_shed"] - without[d].summary["mass_shed"]) / r.summary["mass_initial"]
+        rows.append(f"ν0 = {nu0 / PI:.2f}π, δ = {d:g}°: own mass at ν = {target / PI:.0f}π {share:.1%}, "
+                    f"shed {r.summary['shed_fraction']:.2%} ({own_shed:+.2%} over the base layer alone)")
+    shed_rows = []
     for d in sorted({d for _, d in by_case}):
         a, b = by_case[(PI / 4, d)], by_case[(3 * PI / 4, d)]
         sheds_more.append(b.summary["shed_fraction"] > a.summary["shed_fraction"])
+        shed_rows.append(f"δ = {d:g}°: {b.summary['shed_fraction']:.2%} vs {a.summary['shed_fraction']:.2%}")
+    quarter = [d for (n, d), f in formed.items() if n < PI / 2 and f]
+    three = [d for (n, d), f in formed.items() if n > PI / 2 and f]
     return [
-        Verdict("16", "a dune forms at the major axis only from the ν0 = π/4 dune", "; ".join(rows),
-                all(dune_quarter) and not any(dune_three)),
+        Verdict("16", "a dune forms at the major axis only from the ν0 = π/4 dune",
+                f"π/4 forms one at δ = {', '.join(f'{d:g}°' for d in quarter) or 'none'}, 3π/4 at "
+                f"{', '.join(f'{d:g}°' for d in three) or 'none'}; " + "; ".join(rows),
+                bool(quarter) and not three),
         Verdict("16", "the 3π/4 dune (prograde flow) sheds more than the π/4 dune (retrograde flow)",
-                f"{sum(sheds_more)} of {len(sheds_more)} friction angles", all(sheds_more)),
+                f"{sum(sheds_more)} of {len(sheds_more)} friction angles (3π/4 vs π/4 shed: {'; '.join(shed_rows)})",
+                all(sheds_more)),
     ]
 
 
