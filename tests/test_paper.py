@@ -1,9 +1,10 @@
 """The paper's statements about figures 11–18 (reports/paper_claims.py) on CI-sized scenes.
 
-Each scene of scenes/ runs at N = 256 (the report uses 1024, sweeps 512). A claim we reproduce
-is asserted to hold; a claim we do not reproduce is pinned to the behaviour we measure, with
-the reason in reports/paper.md. Verdicts can depend on N: the
-report's N = 1024 table is the reference.
+Each scene of scenes/ runs at N = 256 (the report uses 1024 and 512, sweeps 512 and 256), and
+the cheap ones at 512 too. A claim we reproduce is asserted to hold; a claim we do not reproduce
+is pinned to the behaviour we measure, with the reason in reports/paper.md. Verdicts can depend
+on N: the report's two-resolution table is the reference. tests/test_paper_claims.py tests the
+checker itself on profiles whose verdict is known.
 """
 
 import math
@@ -31,20 +32,22 @@ def friction(s, delta):
     return s.replace(delta_deg=delta, phi_deg=delta)
 
 
+def initial(s, **changes):
+    return s.replace(initial=type(s.initial)(**{**s.initial.__dict__, **changes}))
+
+
 def dune_at(s, nu0):
-    return s.replace(initial=type(s.initial)(**{**s.initial.__dict__, "nu0": nu0}))
+    return initial(s, nu0=nu0)
 
 
 # Claims that we do not reproduce at N = 256, with why (reports/paper.md has the N = 1024 verdicts).
 DIFFERS = {
-    "so the prograde side of the final dune holds more mass":
-        "the faster prograde front overshoots π/2 and comes to rest on the retrograde side",
+    claims.INFERENCE_11A:
+        "the faster prograde front overshoots π/2: the final mass centroid lies +0.02 rad past π/2 (N = 256 … 1024)",
     "at ω = 0.99 the dune sits at ν > π":
         "the crest shift is a few cells: at N = 256 it lands on the other side of π",
     "at ω = 1.04 the dune shifts back to the major axis":
         "measured against the 0.99 shift, which N = 256 does not resolve",
-    "a dune forms at the major axis only from the ν0 = π/4 dune":
-        "at δ = 30° the 3π/4 dune stops before shedding and leaves a dune near ν = π",
 }
 
 
@@ -58,8 +61,15 @@ def holds(verdicts):
     return {v.claim: v.holds for v in verdicts}
 
 
-def test_fig11a_minor_axis_dune_higher_fronts_on_the_prograde_side():
-    check(claims.fig11a(solve(scene("fig11a", t_end=40.0))))
+@pytest.mark.parametrize("cells", [CELLS, 2 * CELLS])
+def test_fig11a_minor_axis_dune_higher_fronts_on_the_prograde_side(cells):
+    check(claims.fig11a(solve(scene("fig11a", cells, t_end=40.0))))
+
+
+@pytest.mark.parametrize("cells", [CELLS, 2 * CELLS])
+def test_fig12a_one_dune_at_each_end_of_the_major_axis(cells):
+    """The undisturbed plateaus at H = 1 about the minor axis are not dunes (issue 10)."""
+    check(claims.fig12a(solve(scene("fig12a", cells, t_end=40.0))))
 
 
 def test_fig11b_friction_sequence():
@@ -69,7 +79,7 @@ def test_fig11b_friction_sequence():
 
 
 def test_fig12b_dune_shift_and_no_dune_beyond_omega_sh():
-    omegas = (0.8, 0.9, 0.99, 1.02, 1.04, 1.05, 1.07, 1.08)
+    omegas = (0.8, 0.9, 0.99, 1.02, 1.04, 1.05, 1.055, 1.058, 1.07, 1.08)  # 1.05 < ω < ω_sh: the dune shrinks
     by_omega = dict(zip(omegas, solve([scene("fig12b", t_end=40.0).replace(omega=w) for w in omegas])))
     check(claims.fig12b(by_omega, OMEGA_SH))
 
@@ -91,18 +101,28 @@ def test_fig14a_three_dunes_in_the_deceleration_zones():
     check(claims.fig14a(solve(scene("fig14a", t_end=60.0))))
 
 
-def test_fig15b_secondary_dunes_on_both_sides():
-    """Differs from the paper: our prograde flow reaches ν = π before all of it sheds, and
-    leaves a secondary dune there as well as the retrograde one near ν = 0."""
-    main, retro, pro = claims.secondary_dunes(solve(scene("fig15b", t_end=20.0)), PI / 2)
-    assert retro and pro
-    assert abs(claims.arc_distance(pro[0].nu, PI)) < 0.3
+def test_fig15a_dune_grows_then_is_depleted():
+    widths = (0.15, 0.2)
+    times = tuple(round(0.4 * k, 1) for k in range(1, 26))
+    runs = solve([initial(scene("fig15a", t_end=30.0), width=w).replace(output_times=(0.0, *times)) for w in widths])
+    check(claims.fig15a(runs[0], dict(zip(widths, runs))))
+
+
+def test_fig15b_secondary_dunes_only_on_the_retrograde_side():
+    """The raw deposit has a crest at ν = π too, but the base layer alone leaves it (issue 10)."""
+    s = scene("fig15b", t_end=20.0)
+    run, without = solve([s, initial(s, amplitude=0.0)])
+    main, retro, pro = claims.secondary_dunes(run, PI / 2)
+    assert pro and claims.nearest(claims.secondary_dunes(without, PI / 2)[0:1], PI) is not None
+    check(claims.fig15b(run, without))
 
 
 def test_fig16_quarter_and_three_quarter_dunes_differ():
-    cases = [(n, d) for n in (PI / 4, 3 * PI / 4) for d in (10.0, 30.0)]
-    by_case = dict(zip(cases, solve([friction(dune_at(scene("fig16"), n), d) for n, d in cases])))
-    check(claims.fig16(by_case))
+    deltas = (10.0, 30.0)
+    cases = [(n, d) for n in (PI / 4, 3 * PI / 4) for d in deltas]
+    out = solve([friction(dune_at(scene("fig16"), n), d) for n, d in cases]
+                + [friction(initial(scene("fig16"), amplitude=0.0), d) for d in deltas])
+    check(claims.fig16(dict(zip(cases, out)), dict(zip(deltas, out[len(cases):]))))
 
 
 def test_fig17_translation_pre_critical_two_dunes_post_critical():
