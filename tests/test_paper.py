@@ -40,7 +40,7 @@ def dune_at(s, nu0):
     return initial(s, nu0=nu0)
 
 
-# Claims that we do not reproduce at N = 256, with why (reports/paper.md has the N = 1024 verdicts).
+# Claims that we do not reproduce at N = 256, with why (reports/paper.md has the verdicts at N = 512 and 1024).
 DIFFERS = {
     claims.INFERENCE_11A:
         "the faster prograde front overshoots π/2: the final mass centroid lies +0.02 rad past π/2 (N = 256 … 1024)",
