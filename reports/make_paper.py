@@ -24,13 +24,12 @@ import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "reports"))
 
-import paper_claims as claims  # noqa: E402
 from regolith_ref import Scene, equipotential, solve  # noqa: E402
 from regolith_ref.body import Body  # noqa: E402
 from regolith_ref.plots import deposit_figure, overlay_figure, sweep_figure  # noqa: E402
 from regolith_ref.zones import zones  # noqa: E402
+from verification import paper_claims as claims  # noqa: E402
 
 FIGURES = ROOT / "reports" / "figures" / "paper"
 PI = math.pi
@@ -391,7 +390,7 @@ def _write(sections, done):
         f"A *dune* is a crest with prominence ≥ {claims.DUNE_PROMINENCE:g} × the profile's tallest crest",
         "(`regolith_ref.deposits`); where dunes are formed (11(b), 12, 13) it must also top the initial layer; where a",
         "dune breaks on a base layer (15(b), 16) the claim reads the dune's own deposit, the run minus the base",
-        "layer alone. Prograde is +ν (ω > 0). The checks live in `reports/paper_claims.py`;",
+        "layer alone. Prograde is +ν (ω > 0). The checks live in `verification/paper_claims.py`;",
         "`tests/test_paper.py` runs them on CI-sized scenes, and `tests/test_paper_claims.py` tests the checker",
         "itself on profiles whose verdict is known.",
         "",

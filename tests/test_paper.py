@@ -1,4 +1,4 @@
-"""The paper's statements about figures 11–18 (reports/paper_claims.py) on CI-sized scenes.
+"""The paper's statements about figures 11–18 (verification/paper_claims.py) on CI-sized scenes.
 
 Each scene of scenes/ runs at N = 256 (the report uses 1024 and 512, sweeps 512 and 256), and
 the cheap ones at 512 too. A claim we reproduce is asserted to hold; a claim we do not reproduce
@@ -9,15 +9,13 @@ checker itself on profiles whose verdict is known.
 
 import math
 import pathlib
-import sys
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "reports"))
 
-import paper_claims as claims  # noqa: E402
-from regolith_ref import Body, Scene, solve  # noqa: E402
+from regolith_ref import Body, Scene, solve
+from verification import paper_claims as claims
 
 PI = math.pi
 OMEGA_SH = Body(0.4).omega_sh

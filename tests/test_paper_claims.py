@@ -1,4 +1,4 @@
-"""The claim checker (reports/paper_claims.py) read on profiles whose verdict is known.
+"""The claim checker (verification/paper_claims.py) read on profiles whose verdict is known.
 
 No solver runs here: each result is built by hand (snapshots of H, q₁ from (4.1a)), so a
 checker that misreads the paper — a flat plateau taken for a dune, the base layer's crest taken
@@ -7,18 +7,16 @@ for the dune's — fails on a case we can verify by eye.
 
 import math
 import pathlib
-import sys
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "reports"))
 
-import paper_claims as claims  # noqa: E402
-from regolith_ref import Body, Scene  # noqa: E402
-from regolith_ref._generated import balance  # noqa: E402
+from regolith_ref import Body, Scene
+from regolith_ref._generated import balance
+from verification import paper_claims as claims
 
 PI = math.pi
 N = 512
