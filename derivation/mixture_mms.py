@@ -13,8 +13,8 @@
 import sympy as sp
 
 from derivation import balance as Bl
-from derivation.geometry import alpha, beta, metric_g, nu, sqrt_g
-from derivation.gravity import b1_solver, b2_solver, omega
+from derivation.geometry import alpha, beta, metric_g, mu_e, nu, sqrt_g
+from derivation.gravity import A1, A2, b1_solver, b2_solver, omega, omega_th_sq
 
 t = Bl.t_
 eta = Bl.eta
@@ -58,3 +58,17 @@ assert sp.simplify((F3 - phi_exact * F1).subs(eta, 1)) == 0
 c = sp.Symbol("c", positive=True)
 F3_uniform = Bl.printed_56.subs({Bl.Q1: q1, Bl.Q2: q2, Bl.Q3: c * q1, Bl.GG: metric_g, eta: 1}, simultaneous=True)
 assert sp.simplify(sp.diff(c * q1, t) + sp.diff(F3_uniform, nu) - c * s1) == 0
+
+# %% [markdown]
+# ## What the tests and reports evaluate (``verification/_generated/mixture_mms.py``)
+
+# %%
+SOURCE_ARGS = (nu, t, mu_e, omega, Bl.eps, Bl.tan_delta, Bl.k, A1, A2, omega_th_sq, eta)
+assert {s1, s2, s3}.__len__() == 3 and all(set(map(str, e.free_symbols)) <= set(map(str, SOURCE_ARGS)) for e in (s1, s2, s3))
+EXPORTS = [
+    ("exact_depth", h_exact, (nu, t, mu_e), "Manufactured depth h = H/√g, H = 1 + 0.3 sin(ν − t/2), (2.20)."),
+    ("exact_velocity", u_exact, (nu, t), "Manufactured ū₂ = 0.1 + 0.05 cos(ν + t/3) > 0."),
+    ("exact_small_fraction", phi_exact, (nu, t), "Manufactured Φ̄ = 0.5 + 0.2 sin(2ν + t/4) in [0.3, 0.7]."),
+    ("source", (s1, s2, s3), SOURCE_ARGS,
+     "(s₁, s₂, s₃) added to (4.2), (4.3) and (5.6), every term on; needs φ = δ (one k)."),
+]

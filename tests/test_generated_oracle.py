@@ -73,7 +73,7 @@ DISCRETE = {"sigma", "sign", "s", "c_curv", "c_pres"}
 
 
 def _exports():
-    for notebook in build.NOTEBOOKS:
+    for notebook in build.NOTEBOOKS + build.VERIFICATION_NOTEBOOKS:
         module = importlib.import_module(f"derivation.{notebook}")
         for name, expr, args, _ in module.EXPORTS:
             expr = expr.outputs if isinstance(expr, Program) else expr
@@ -126,7 +126,8 @@ def _condition(f, point, index, out_index):
 
 @pytest.mark.parametrize("notebook,name,expr,args", list(_exports()))
 def test_generated_kernel_matches_50_digit_mpmath(notebook, name, expr, args):
-    kernel = getattr(importlib.import_module(f"regolith_ref._generated.{notebook}"), name)
+    package = "regolith_ref" if notebook in build.NOTEBOOKS else "verification"
+    kernel = getattr(importlib.import_module(f"{package}._generated.{notebook}"), name)
     f = _mp_function(expr, args)
     discrete = {i for i, a in enumerate(args) if a in DISCRETE}
 

@@ -1,6 +1,6 @@
 """The manufactured solution of derivation/mms.py at a scene's parameters, and its errors.
 
-The residual source is generated code (regolith_ref/_generated/mms.py), one per model: every
+The residual source is generated code (verification/_generated/mms.py), one per model: every
 term on, or one term removed as the solver's physics switch removes it.
 """
 
@@ -9,7 +9,8 @@ import math
 import numpy as np
 
 from regolith_ref import Body, solve
-from regolith_ref._generated import balance, mms, statics
+from regolith_ref._generated import balance, statics
+from verification._generated import mms
 
 TERMS = ("coriolis", "curvature", "pressure", "friction", "gravity")
 

@@ -15,7 +15,8 @@ import numpy as np
 import pytest
 
 from regolith_ref import Body
-from regolith_ref._generated import balance, geometry, gravity, mms, statics
+from regolith_ref._generated import balance, geometry, gravity, statics
+from verification._generated import mms
 
 EPS = np.finfo(float).eps
 STEP = 1e-30

@@ -7,18 +7,14 @@ import math
 
 import numpy as np
 import pytest
-import sympy as sp
 from hypothesis import example, given, settings, strategies as st
 
-from derivation import mixture_mms as mms
-from derivation.geometry import mu_e as mu_e_symbol, nu as nu_symbol
-from derivation import balance as Bl
-from derivation.gravity import A1, A2, omega as omega_symbol, omega_th_sq
 from regolith_ref import Body, Initial, Scene, SceneError, solve
 from regolith_ref._generated import statics
 from regolith_ref.scene import Mixture
 from regolith_ref.solver import runner
 from tests.solver.symmetry import mirrored
+from verification._generated import mixture_mms
 
 
 @st.composite
@@ -220,19 +216,16 @@ def test_bad_mixture_tables_name_the_key(table, message):
 
 
 def _manufactured(scene):
-    """(source, exact) of derivation/mixture_mms.py with the scene's numbers substituted."""
+    """(source, exact) of derivation/mixture_mms.py (generated: verification/_generated/mixture_mms.py) at the scene."""
     body = Body(scene.mu_e)
     phi, delta = math.radians(scene.phi_deg), math.radians(scene.delta_deg)
     k = float(statics.earth_pressure_active(phi, delta))
     assert k == pytest.approx(float(statics.earth_pressure_passive(phi, delta)), rel=1e-14)  # φ = δ: one k
-    values = {mu_e_symbol: scene.mu_e, omega_symbol: scene.omega, Bl.eps: scene.epsilon,
-              Bl.tan_delta: math.tan(delta), Bl.k: k, A1: body.A1, A2: body.A2, omega_th_sq: body.omega_th_sq,
-              Bl.eta: scene.mixture.eta}
-    args = (nu_symbol, mms.t)
-    sources = [sp.lambdify(args, s.subs(values), "numpy") for s in (mms.s1, mms.s2, mms.s3)]
-    fields = [sp.lambdify(args, f.subs(values), "numpy") for f in (mms.h_exact, mms.u_exact, mms.phi_exact)]
-    return (lambda x, time: tuple(f(x, time) + 0 * x for f in sources),
-            lambda x, time: tuple(f(x, time) + 0 * x for f in fields))
+    params = (scene.mu_e, scene.omega, scene.epsilon, math.tan(delta), k, body.A1, body.A2, body.omega_th_sq,
+              scene.mixture.eta)
+    return (lambda x, time: tuple(s + 0 * x for s in mixture_mms.source(x, time, *params)),
+            lambda x, time: (mixture_mms.exact_depth(x, time, scene.mu_e), mixture_mms.exact_velocity(x, time) + 0 * x,
+                             mixture_mms.exact_small_fraction(x, time) + 0 * x))
 
 
 @pytest.mark.parametrize("eta", [0.0, 0.5, 1.0])
