@@ -125,16 +125,7 @@ class Scene:
 
     @classmethod
     def from_toml(cls, path):
-        try:
-            with open(path, "rb") as stream:
-                mapping = tomllib.load(stream)
-        except OSError as error:
-            raise SceneError(f"scene file {str(path)!r} cannot be read: {error.strerror}") from None
-        except tomllib.TOMLDecodeError as error:
-            raise SceneError(f"scene file {str(path)!r} is not valid TOML: {error}") from None
-        except UnicodeDecodeError:
-            raise SceneError(f"scene file {str(path)!r} is not UTF-8 text (TOML files are UTF-8)") from None
-        return cls.from_dict(mapping)
+        return cls.from_dict(read_toml(path, "scene file", SceneError))
 
     @classmethod
     def from_dict(cls, mapping):
@@ -314,6 +305,20 @@ def _snapshot_bytes(scene):
 def _dune_reaches_a_cell(scene):
     """Whether the dune, sampled at the cell centres, holds any mass (a too-narrow one underflows)."""
     return bool(np.any(vertical_extent(scene, cell_centres(scene.cells)) > 0.0))
+
+
+def read_toml(path, what, error):
+    """The tables of a TOML file; an unreadable, non-UTF-8 or invalid one raises ``error`` with
+    one line naming the file (``what``: how the message calls it)."""
+    try:
+        with open(path, "rb") as stream:
+            return tomllib.load(stream)
+    except OSError as failure:
+        raise error(f"{what} {str(path)!r} cannot be read: {failure.strerror}") from None
+    except tomllib.TOMLDecodeError as failure:
+        raise error(f"{what} {str(path)!r} is not valid TOML: {failure}") from None
+    except UnicodeDecodeError:
+        raise error(f"{what} {str(path)!r} is not UTF-8 text (TOML files are UTF-8)") from None
 
 
 SCENE_FIELDS = tuple(f.name for f in fields(Scene))

@@ -48,11 +48,10 @@ import math
 import os
 import pathlib
 import signal
-import tomllib
 
 from regolith_ref import output
 from regolith_ref.result import PLOTTABLE_KEYS, SUMMARY_KEYS, _atomic_write
-from regolith_ref.scene import Scene, SceneError
+from regolith_ref.scene import Scene, SceneError, read_toml
 from regolith_ref.solver import solve
 
 # A batch advances until its slowest scene ends, so a larger chunk can keep finished scenes
@@ -121,15 +120,7 @@ class Sweep:
 
 
 def _read_toml(path, what):
-    try:
-        with open(path, "rb") as stream:
-            return tomllib.load(stream)
-    except OSError as error:
-        raise SweepError(f"{what} {str(path)!r} cannot be read: {error.strerror}") from None
-    except tomllib.TOMLDecodeError as error:
-        raise SweepError(f"{what} {str(path)!r} is not valid TOML: {error}") from None
-    except UnicodeDecodeError:
-        raise SweepError(f"{what} {str(path)!r} is not UTF-8 text (TOML files are UTF-8)") from None
+    return read_toml(path, what, SweepError)
 
 
 def _base(base, root):
