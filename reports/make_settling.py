@@ -31,7 +31,9 @@ CONVERGED = 0.02  # a time that moves less than this from N to 2N is read as con
 
 
 def run(cells, dry_fraction=None):
-    scene = Scene.from_toml(ROOT / "scenes" / "fig11a.toml").replace(cells=cells, t_end=400.0)
+    # A study to rest at N = 4096 takes ~1e5 steps; the default work budget (2e5) would stop its
+    # stiff start, so the study names its own.
+    scene = Scene.from_toml(ROOT / "scenes" / "fig11a.toml").replace(cells=cells, t_end=400.0, max_steps=10**7)
     keep = grid.DRY_FRACTION
     try:
         if dry_fraction is not None:
@@ -48,7 +50,8 @@ def row(r, seconds, label):
     t, moving = r.history["history_t"], r.history["history_moving_fraction"]
     settle = [settling_time(t, moving, theta) for theta in THRESHOLDS]
     cells = " | ".join("—" if x is None else f"{x:.2f}" for x in settle)
-    return (f"| {label} | {s['steps']} | {s['t_final']:.2f} | {cells} | {s['H_max']:.3f} | "
+    end = f"{s['t_final']:.2f}" if s["stop_reason"] == "rest" else f"{s['t_final']:.2f} ({s['stop_reason']})"
+    return (f"| {label} | {s['steps']} | {end} | {cells} | {s['H_max']:.3f} | "
             f"{s['yield_ratio_profile_max']:.3f} | {seconds:.1f} |"), settle
 
 

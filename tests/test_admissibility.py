@@ -166,7 +166,7 @@ def test_a_drawn_scene_that_comes_to_rest_is_admissible(scene):
 
 
 def test_a_film_at_the_edge_of_the_static_band_does_not_leak_into_the_dry_cell_beside_it():
-    """Figure 18(a) at N = 1024 (the regression it exposed): films below the dry tolerance beside a
+    """Figure 18(a) at its N = 512 (the regression it exposed): films below the dry tolerance beside a
     film held at the edge of the static band opened the face between them, and the held film leaked
     into them without end (every cell at rest, q₁ changing by 1e-10 per step, never stopped). A dry
     cell feels no force: the face weighs the wet side alone, and the deposit comes to rest."""
