@@ -18,7 +18,7 @@ import numpy as np
 
 from regolith_ref._generated import balance
 from regolith_ref.body import Body
-from regolith_ref.grid import at_omega_th, build_grid
+from regolith_ref.grid import build_grid, omega_th_sq_seen
 from regolith_ref.kt import holding_ratio
 from regolith_ref.stencils import ahead
 
@@ -48,10 +48,10 @@ class Admissibility:
                 and self.max_profile_ratio <= 1.0 + PROFILE_TOLERANCE * dnu)
 
 
-def admissibility(scene, q1, m, q1_tol):
+def admissibility(scene, q1, m, q1_tol, grid=None):
     """The yield criterion on the state (q₁, m) of ``scene`` (one row of cells): which resting
-    faces friction holds, and by how much."""
-    grid = build_grid([scene])
+    faces friction holds, and by how much. ``grid``: the scene's one-row grid, if at hand."""
+    grid = build_grid([scene]) if grid is None else grid
     q1, m = np.asarray(q1, float)[None, :], np.asarray(m, float)[None, :]
     rest = m == 0.0
     wet = q1 >= q1_tol
@@ -70,17 +70,12 @@ def _profile_ratio(scene, grid, q1):
     h_r = ahead(h)
     drive = balance.yield_drive(0.5 * (h + h_r), (h_r - h) / grid.dnu, grid.nu_face, scene.mu_e, scene.omega,
                                 scene.epsilon, float(grid.k_active[0, 0]), float(scene.curvature),
-                                float(scene.pressure), body.A1, body.A2, _omega_th_sq(body, scene))
+                                float(scene.pressure), body.A1, body.A2, omega_th_sq_seen(body, scene.omega))
     tan_delta = float(grid.tan_delta[0, 0])
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # δ → 0: no bound, ratio ∞
         return np.where(drive == 0.0, 0.0, np.abs(drive) / tan_delta)
 
 
-def _omega_th_sq(body, scene):
-    """ω_th² as the grid sees it: exactly ω² where the grid sets b₂ ≡ 0 (``grid.at_omega_th``)."""
-    return scene.omega * scene.omega if at_omega_th(body, scene.omega) else body.omega_th_sq
-
-
 def _largest(ratio):
-    judged = ratio[np.isfinite(ratio) | np.isinf(ratio)]
+    judged = ratio[~np.isnan(ratio)]
     return float(np.max(judged)) if judged.size else 0.0

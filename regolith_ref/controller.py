@@ -14,6 +14,7 @@ import numpy as np
 from regolith_ref import mixture, settling
 from regolith_ref._generated import balance
 from regolith_ref.admissibility import admissibility
+from regolith_ref.grid import grid_rows
 from regolith_ref.result import Result
 from regolith_ref.scene import SceneError
 from regolith_ref.shedding import Ledger
@@ -206,7 +207,8 @@ class Controller:
             # t > t_rest are that state.
             "t_rest": float(self.t_final[b]) if at_rest_early else None,
             "rest_snapshots": int(np.sum(t > self.t_final[b])) if self.stopped[b] else 0,
-            **_yield_summary(admissibility(scene, state.q1[b], state.m[b], float(state.q1_tol[b, 0]))),
+            **_yield_summary(admissibility(scene, state.q1[b], state.m[b], float(state.q1_tol[b, 0]),
+                                          grid_rows(grid, slice(b, b + 1)))),
         }
         history = self._history(b)
         summary |= settling.summary(*history)

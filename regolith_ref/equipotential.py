@@ -17,7 +17,7 @@ from scipy.optimize import brentq
 
 from regolith_ref._generated import balance, geometry, statics
 from regolith_ref.body import Body
-from regolith_ref.grid import at_omega_th, cell_centres
+from regolith_ref.grid import cell_centres, omega_th_sq_seen
 from regolith_ref.initial import vertical_extent
 
 
@@ -77,7 +77,7 @@ def coulomb_limit(scene, nu_crest, h_crest, k=None):
     if k is None:
         k = statics.earth_pressure_active(math.radians(scene.phi_deg), math.radians(scene.delta_deg))
     tan_delta = math.tan(math.radians(scene.delta_deg))
-    omega_th_sq = scene.omega * scene.omega if at_omega_th(body, scene.omega) else body.omega_th_sq
+    omega_th_sq = omega_th_sq_seen(body, scene.omega)
     nu = cell_centres(scene.cells)
     arc = nu_crest + np.remainder(nu - nu_crest + math.pi, 2 * math.pi) - math.pi  # within π of the crest
 

@@ -38,6 +38,7 @@ class Grid:
     tan_delta: np.ndarray
     k_active: np.ndarray  # 0 with pressure off
     k_passive: np.ndarray
+    k_varies: bool  # some scene has k_act ≠ k_pass (φ > δ): k then follows the flow (2.38)
     shedding: np.ndarray  # bool (B, 1)
     # The kernels' geometry (kernels.face_coefficients, kernels.cell_coefficients), once per scene;
     # curvature off zeroes α (so α/g²) and the β coefficients, pressure off c_beta_p and k.
@@ -72,6 +73,12 @@ def at_omega_th(body, omega):
     """ω² within rounding of ω_th² (no double squares to it exactly): b₂ ∝ ω_th² − ω² is then zero,
     not the 1e-17 of the rounding, which would set a frictionless layer at ω_th moving (§3.2)."""
     return abs(omega * omega - body.omega_th_sq) <= 4 * np.finfo(float).eps * body.omega_th_sq
+
+
+def omega_th_sq_seen(body, omega):
+    """ω_th² as the grid sees it: exactly ω² where ``at_omega_th`` sets b₂ ≡ 0, so that generated
+    kernels taking ω_th² (b₂ ∝ ω_th² − ω²) see the same zero."""
+    return omega * omega if at_omega_th(body, omega) else body.omega_th_sq
 
 
 def build_grid(scenes):
@@ -116,7 +123,7 @@ def build_grid(scenes):
         g_face=rows(lambda b, s: geometry.metric_g(nu_face, b.mu_e)), sqrt_g_face=sqrt_g_face, epsilon=epsilon,
         omega_coriolis=column(lambda b, s: s.omega if s.coriolis else 0.0),
         tan_delta=column(lambda b, s: math.tan(math.radians(s.delta_deg))),
-        k_active=k_active, k_passive=k_passive,
+        k_active=k_active, k_passive=k_passive, k_varies=bool(np.any(k_active != k_passive)),
         shedding=np.array([[s.shedding] for s in scenes]),
         **dict(zip(("inv_g_face", "alpha_g2_face", "sqrt_g_b1_face", "c_p_face"), face)),
         **dict(zip(("inv_sqrt_g", "alpha_g2", "sqrt_g_b1", "sqrt_g_b2", "c_beta", "c_beta_p"), cell)),

@@ -120,8 +120,13 @@ def holding_ratio(q1, m, grid, q1_tol):
 
 def _cell_terms(q1, m, grid, q1_tol):
     """(ū₂, the faces' Δν ∂ū₂/∂ν, ψ, S, f, k) of every cell: velocity, (2.33b), the sources of
-    (4.3) but friction, the friction bound and the earth-pressure factor (2.38)."""
+    (4.3) but friction, the friction bound and the earth-pressure factor (2.38); the faces'
+    stretching is None where k does not depend on it (``Grid.k_varies``)."""
     u, v = kernels.cell_velocity(q1, m, grid.inv_sqrt_g, q1_tol)
+    if not grid.k_varies:  # φ = δ (or pressure off): one k per scene, whatever the flow does
+        return u, None, *kernels.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
+                                            grid.c_beta_p, grid.epsilon, grid.omega_coriolis, grid.k_active,
+                                            grid.tan_delta), grid.k_active
     du_cell, du_face = stretching(u, m != 0.0)
     k = _earth_pressure(grid, du_cell)
     psi, S, friction = kernels.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
@@ -173,7 +178,7 @@ def _face_fluxes(q1, m, u, du_face, rest, grid, numerics, q1_tol, q3, eta, cell)
         rest_r = ahead(rest)
         if limiter == "none":  # a limited slope is 0 beside a resting neighbour: the faces are at rest already
             m_f = np.where(rest & rest_r, 0.0, m_f)
-    k_face = _earth_pressure(grid, du_face)
+    k_face = grid.k_active if du_face is None else _earth_pressure(grid, du_face)
     v_f, m_f, f1, f2, p, a_f = kernels.face_state(q1_f, m_f, grid.inv_g_face, grid.alpha_g2_face, grid.sqrt_g_b1_face,
                                                   grid.c_p_face, grid.epsilon, grid.omega_coriolis, k_face, q1_tol)
     a = np.maximum(a_f[0], a_f[1])

@@ -130,8 +130,7 @@ class Stepper:
                 q3 = a * q3_0 + (1.0 - a) * (q3 + tau_col * tend.L3)
             return q1, m, q3
 
-        stages_out, stage_speed = ssp_stages(self.weights, start, tend, tau, operator, stage)
-        return stages_out, np.maximum(stage_speed, np.zeros(len(tau)))
+        return ssp_stages(self.weights, start, tend, tau, operator, stage)
 
     def shed(self, state, active, ledgers):
         """Shed the cells of the active scenes that lost contact (ψ ≥ 0, ``shedding``); return the
