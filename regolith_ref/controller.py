@@ -1,6 +1,10 @@
 """The controller of a run: output times, rest, the work budget, progress and the results.
 
-Each scene of a batch has its own Δt, output times and stopping. A scene stops early when every
+Each scene of a batch has its own Δt, output times and stopping. Steps are never cut to land on
+an output time (only on t_end): a snapshot between two steps is the linear interpolation in time
+of the states that bracket it, so the trajectory, its step count and its time to rest do not
+depend on which output times were asked for. Linear interpolation keeps h ≥ 0 and the mass exact
+and is second order, like the scheme. A scene stops early when every
 cell rests (m = 0) and every cell's driving force is within its friction bound: the state is then
 a fixed point of the scheme, so nothing changes afterwards and the remaining snapshots are that
 state. A run is refused before it starts when its first CFL step against t_end is beyond
@@ -57,11 +61,11 @@ class Controller:
             self._stop(self.active & self.at_rest(tend))
             if not self.active.any():
                 break
-            t_before = state.t.copy()
+            before = (state.t.copy(), state.q1, state.m, state.q3)  # the stepper returns new arrays
             self._advance(tend)
             tend = self.stepper.shed(state, self.active, self.ledgers)
-            self._record(tend)
-            self._halt(self.active & ((self.steps >= self.max_steps) | self._collapsed(state.t - t_before)))
+            self._record(tend, before)
+            self._halt(self.active & ((self.steps >= self.max_steps) | self._collapsed(state.t - before[0])))
             self._remember()
             if self.progress is not None:
                 ends = np.array([s.t_end for s in self.scenes])
@@ -78,9 +82,9 @@ class Controller:
         return still & np.all((tend.L1 == 0.0) & held, axis=-1)
 
     def _advance(self, tend):
-        """One step of the active scenes, landing exactly on an output time it reaches."""
+        """One step of the active scenes, landing exactly on t_end when it reaches it."""
         state, active = self.state, self.active
-        target = self._target()
+        target = np.array([s.t_end for s in self.scenes], float)
         tau = self.stepper.step_size(state, tend, target, active)
         q1, m, q3, tau, rejected = self.stepper.step(state, tend, tau, active)
         self.rejected += rejected
@@ -100,21 +104,32 @@ class Controller:
         """Keep (t, moving mass fraction): when a run settles is a threshold on it (``settling``)."""
         self.history.append((self.state.t.copy(), self.state.moving_fraction(), self.active.copy()))
 
-    def _target(self):
-        return np.array([self.times[b][min(self.next_out[b], len(self.times[b]) - 1)]
-                         for b in range(len(self.scenes))])
-
     def _snapshot(self, b, time):
         self.snapshots[b].append((time, *self.state.row(b)))
 
-    def _record(self, tend):
-        """Store the snapshots whose time has been reached; finish scenes that reached t_end
-        (``tend``: the tendencies at the current state)."""
+    def _interpolated(self, b, time, before):
+        """Scene b at an output time inside its last step (t₀, t₁]: (1 − w)·state(t₀) + w·state(t₁),
+        w = (t − t₀)/(t₁ − t₀); both terms are ≥ 0 where q₁ is, so the snapshot's h is too."""
+        t0, t1 = before[0][b], self.state.t[b]
+        if time == t1:
+            return self._snapshot(b, time)
+        w = (time - t0) / (t1 - t0)
+        now = self.state.row(b)
+        self.snapshots[b].append((time, *(None if x is None else (1.0 - w) * x[b] + w * y
+                                          for x, y in zip(before[1:], now))))
+
+    def _record(self, tend, before=None):
+        """Store the snapshots whose time has been reached (inside the last step, from ``before``:
+        the (t, q₁, m, q₃) it started from); finish scenes that reached t_end (``tend``: the
+        tendencies at the current state)."""
         t = self.state.t
         for b in np.nonzero(self.active)[0]:
             times = self.times[b]
             while self.next_out[b] < len(times) and t[b] >= times[self.next_out[b]]:
-                self._snapshot(b, times[self.next_out[b]])
+                if before is None:
+                    self._snapshot(b, times[self.next_out[b]])
+                else:
+                    self._interpolated(b, times[self.next_out[b]], before)
                 self.next_out[b] += 1
             if self.next_out[b] == len(times):
                 self.active[b] = False
@@ -135,14 +150,14 @@ class Controller:
 
     def _refuse_beyond_budget(self, tend):
         """The work a run will take, estimated before it starts: the CFL step of the initial state
-        against t_end (plus one step per output time). Past ``numerics.max_steps`` it is refused,
+        against t_end. Past ``numerics.max_steps`` it is refused,
         rather than left to run for hours (μ_E = 1e-3: Δt ≈ 6e-8)."""
         speed = tend.speed[:, 0]
         with np.errstate(divide="ignore", invalid="ignore"):
             tau = np.where(speed > 0.0, self.stepper.cfl * self.grid.dnu / speed, np.inf)
         for b in np.nonzero(self.active & np.isfinite(speed))[0]:
             scene = self.scenes[b]
-            estimate = (scene.t_end - self.state.t[b]) / tau[b] + len(self.times[b])
+            estimate = (scene.t_end - self.state.t[b]) / tau[b]
             if estimate > scene.max_steps:
                 raise SceneError(f"numerics.max_steps = {scene.max_steps}: scene {b} would take about {estimate:.3g} "
                                  f"steps (its first CFL step is {tau[b]:.3g} against numerics.t_end = {scene.t_end:g}); "

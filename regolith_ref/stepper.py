@@ -68,7 +68,7 @@ class Stepper:
         return terms
 
     def step_size(self, state, tend, target, active):
-        """Δt = cfl·Δν/a from the local speeds, cut to land on each scene's ``target`` time."""
+        """Δt = cfl·Δν/a from the local speeds, cut to land on each scene's ``target`` time (its t_end)."""
         speed = tend.speed[:, 0]
         self._refuse_lost(state, active & ~np.isfinite(speed), speed)
         with np.errstate(divide="ignore"):

@@ -107,7 +107,7 @@ def main():
         "(mass_final + mass_shed − mass_initial)/mass_initial within 4ε√(steps + 1), the random walk of one",
         "rounding per step; the time step bounded below, as a_eff = cfl·Δν / min Δt (the largest speed the",
         f"step size answered to) ≤ {A_EFF_MAX:g} — the model's speeds are O(1); and the run ends at t_end or at",
-        "rest. min Δt excludes the steps cut to land on an output time; it is given against the CFL step",
+        "rest. min Δt excludes the last step, cut to land on t_end; it is given against the CFL step",
         "of the initial state (a layer at rest has only its pressure speed √(εkh), hence the large ratios",
         "for H = 1e-8, whose start-up is all acceleration). The largest a_eff of a passing row, 78, is the",
         "A = 1000 dune (εH = 4, no longer shallow): its step-size speeds reach 24 as it collapses, and one",

@@ -13,7 +13,7 @@ own sum adds ~ε. We allow 4ε√(S + 1) (1.3e-13 at S = 23 000, the longest run
 residual measured over the rows is 5e-16.
 
 Time-step floor. Δt = cfl·Δν/a, so a collapsing Δt means a spurious speed a. We report the
-smallest Δt (steps that are cut to land on an output time excluded) against the CFL step of the
+smallest Δt (the last step, cut to land on t_end, excluded) against the CFL step of the
 initial state, and a_eff = cfl·Δν/min Δt, the largest speed the step size answered to. The
 non-dimensional speeds of this model are O(1) (the lift-off speeds); we require a_eff ≤ 100.
 """
@@ -52,14 +52,13 @@ def measure(scene):
     run = runner([scene])
     speed = float(run.stepper.tendencies(run.state).speed[0, 0])
     dt_cfl0 = scene.cfl * run.grid.dnu / speed if speed > 0 else math.inf
-    times = [0.0]
     start = time.perf_counter()
-    result = solve(scene, progress=lambda fraction: times.append(fraction * scene.t_end))
+    result = solve(scene)
     wall = time.perf_counter() - start
-    t = np.array(times)
-    outputs = np.array(scene.times)
-    landing = np.array([np.min(np.abs(outputs - x)) <= 1e-12 * scene.t_end for x in t[1:]], bool)
-    free = np.diff(t)[~landing]
+    t = result.history["history_t"]
+    free = np.diff(t)
+    if t[-1] == scene.t_end:  # the last step is cut to land on t_end
+        free = free[:-1]
     s = result.summary
     residual = (s["mass_final"] + s["mass_shed"] - s["mass_initial"]) / s["mass_initial"]
     return Measurement(result, wall, dt_cfl0, float(free.min()) if free.size else math.nan, residual,
