@@ -114,7 +114,7 @@ def holding_ratio(q1, m, grid, q1_tol):
     """|drive|/bound of every face at the state (q₁, m): ≤ 1 where friction holds it (0 where
     nothing drives it, ∞ where something does and nothing resists)."""
     drive, bound = _face_drive(q1, *_cell_terms(q1, m, grid, q1_tol)[2:], grid, q1 < q1_tol)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # a subnormal bound: ∞, as stated
         return np.where(drive == 0.0, 0.0, np.abs(drive) / bound)
 
 
