@@ -19,7 +19,7 @@ from regolith_ref import mixture, settling
 from regolith_ref._generated import balance
 from regolith_ref.admissibility import admissibility
 from regolith_ref.grid import grid_rows
-from regolith_ref.result import Result
+from regolith_ref.result import FORMAT_VERSION, Result
 from regolith_ref.scene import SceneError
 from regolith_ref.shedding import Ledger
 
@@ -208,7 +208,7 @@ class Controller:
         j = int(np.argmax(H[-1]))
         at_rest_early = self.stopped[b] and self.t_final[b] < scene.t_end
         summary = {
-            "mass_initial": mass_initial, "mass_final": mass_final, "mass_shed": ledger.total(),
+            "format_version": FORMAT_VERSION, "mass_initial": mass_initial, "mass_final": mass_final, "mass_shed": ledger.total(),
             "shed_fraction": ledger.total() / mass_initial if mass_initial > 0 else 0.0,
             "t_final": float(self.t_final[b]), "stopped": bool(self.stopped[b]),
             "moving_fraction": moving / mass_final if mass_final > 0 else 0.0,

@@ -8,9 +8,12 @@ import tempfile
 
 import numpy as np
 
+# The version of the result format (docs/result-format.md): a port writes it into summary.json.
+FORMAT_VERSION = 1
 # Every key of a run's summary.json with its meaning: the one place they are listed (non-dimensional
 # units of §2.4: lengths in a, times in √(a/b), masses as Σ q₁ Δν; ν in radians).
 SUMMARY = {
+    "format_version": "the version of the result format (docs/result-format.md) this result follows (FORMAT_VERSION)",
     "mass_initial": "mass of the initial layer, Σ q₁ Δν",
     "mass_final": "mass on the body at the last snapshot",
     "mass_shed": "mass shed (ψ ≥ 0, §3.1) over the run: mass_initial = mass_final + mass_shed to round-off",
@@ -49,8 +52,8 @@ MIXTURE_SUMMARY = {
 # The first columns of a sweep's table, in this order (a contract of sweep.csv).
 SUMMARY_KEYS = ("mass_initial", "mass_final", "mass_shed", "shed_fraction", "t_final", "stopped",
                 "moving_fraction", "steps", "H_max", "nu_H_max")
-# What a sweep may plot: every numeric key.
-PLOTTABLE_KEYS = tuple(k for k in {**SUMMARY, **MIXTURE_SUMMARY} if k not in ("stop_reason",))
+# What a sweep may plot: every numeric key that varies between runs.
+PLOTTABLE_KEYS = tuple(k for k in {**SUMMARY, **MIXTURE_SUMMARY} if k not in ("stop_reason", "format_version"))
 
 
 @dataclass(frozen=True)

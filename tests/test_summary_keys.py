@@ -4,7 +4,7 @@ their meanings, and the README lists every one: they are part of the result form
 import pathlib
 
 from regolith_ref import Scene, solve
-from regolith_ref.result import MIXTURE_SUMMARY, PLOTTABLE_KEYS, SUMMARY, SUMMARY_KEYS
+from regolith_ref.result import FORMAT_VERSION, MIXTURE_SUMMARY, PLOTTABLE_KEYS, SUMMARY, SUMMARY_KEYS
 from regolith_ref.scene import Mixture
 
 README = (pathlib.Path(__file__).resolve().parent.parent / "README.md").read_text()
@@ -21,9 +21,13 @@ def test_a_mixture_run_adds_exactly_the_listed_mixture_keys():
 
 def test_the_sweep_columns_and_plots_come_from_the_same_list():
     assert set(SUMMARY_KEYS) <= set(SUMMARY) and set(PLOTTABLE_KEYS) == (set(SUMMARY) | set(MIXTURE_SUMMARY)) - {
-        "stop_reason"}
+        "stop_reason", "format_version"}
 
 
 def test_the_readme_names_every_summary_key():
     missing = [key for key in {**SUMMARY, **MIXTURE_SUMMARY} if f"`{key}`" not in README]
     assert not missing, missing
+
+
+def test_a_summary_names_the_result_format_version():
+    assert solve(Scene(cells=32, t_end=0.5)).summary["format_version"] == FORMAT_VERSION == 1
