@@ -76,6 +76,13 @@ def _parser():
     where = sweep.add_mutually_exclusive_group()
     where.add_argument("--workers", help="local process pool size, an integer >= 1 (default: the CPU count)")
     where.add_argument("--scheduler", help="address of a Dask distributed scheduler to run on instead")
+    conform = commands.add_parser("conform", help="judge a port by the conformance suite (docs/conformance.md)")
+    port = conform.add_mutually_exclusive_group(required=True)
+    port.add_argument("--command", dest="port_command", help="a port's command line with {scene} and {out}, e.g. \"./port {scene} --out {out}\"")
+    port.add_argument("--backend", help="an in-process backend: numpy")
+    conform.add_argument("--cases", help="comma-separated case names (default: every case)")
+    conform.add_argument("--out", help="output folder for conformance.json")
+    conform.add_argument("--force", action="store_true", help="replace an output folder this program wrote")
     return parser
 
 
@@ -273,6 +280,32 @@ def run_sweep(args):
     return 0
 
 
+def run_conform(args):
+    """The suite's table on stdout (and DIR/conformance.json); 0 when every case passes, 1 otherwise."""
+    from regolith_ref.output import OutputError, check
+    from verification.conformance import ports, suite
+
+    try:
+        names = suite.select(args.cases)
+        runner = ports.backend(args.backend) if args.backend is not None else ports.command(args.port_command)
+        if args.out is None and args.force:
+            raise UsageError("--force needs --out (the folder it lets conform replace)")
+        folder = None if args.out is None else check(args.out, "conform", force=args.force)[0]
+    except (ports.ConformError, OutputError) as error:
+        raise UsageError(str(error)) from None
+    port = f"--backend {args.backend}" if args.backend is not None else f"--command {args.port_command}"
+
+    def compute():
+        return suite.run(runner, names)
+
+    def fill(path, rows):
+        suite.write_report(path / "conformance.json", rows, port)
+
+    rows = compute() if folder is None else _write_output(args, "conform", folder, compute, fill)
+    print(suite.table(rows))
+    return 1 if suite.failed_cases(rows) else 0
+
+
 def _sweep_stopped(error, force):
     """The exit status of a sweep stopped by ``error`` (re-raised unless a refusal or a signal)."""
     from regolith_ref.sweep import SweepError
@@ -298,6 +331,8 @@ def _dispatch(argv):
         return run_equipotential(args)
     if args.command == "sweep":
         return run_sweep(args)
+    if args.command == "conform":
+        return run_conform(args)
     out = analyze(args)
     print(json.dumps(out, allow_nan=False) if args.json else _table(out))
     return 0
