@@ -150,3 +150,18 @@ def test_a_result_folder_is_read_back_as_the_format_says(tmp_path):
     (tmp_path / "summary.json").write_text(json.dumps(summary))
     with pytest.raises(ports.PortFailed, match="summary.json lacks t_rest"):
         ports.read_result(tmp_path)
+
+
+def test_the_docs_case_table_is_the_manifests():
+    text = build.DOC.read_text()
+    assert text.split(build.BEGIN)[1].split(build.END)[0] == "\n" + build.case_table(MANIFEST)
+
+
+@pytest.mark.slow
+def test_a_full_rebuild_reproduces_the_committed_data(tmp_path):
+    """Every resolution, not only N: the whole of reference/ is what the build writes now."""
+    fresh = build.build(folder=tmp_path)
+    assert fresh == MANIFEST
+    for name in CASES:
+        with np.load(tmp_path / f"{name}.npz") as new, np.load(suite.REFERENCE_DIR / f"{name}.npz") as old:
+            assert set(new.files) == set(old.files) and all(np.array_equal(new[k], old[k]) for k in new.files), name

@@ -21,6 +21,9 @@ from verification.conformance import judge
 from verification.conformance.cases import CASES, CASES_DIR, exact_H, initial_state, source
 
 REFERENCE_DIR = pathlib.Path(__file__).resolve().parent / "reference"
+# The case table of docs/conformance.md, between these lines, is written from the manifest.
+DOC = pathlib.Path(__file__).resolve().parents[2] / "docs" / "conformance.md"
+BEGIN, END = "<!-- cases: written by python -m verification.conformance.build -->", "<!-- end of cases -->"
 FACTORS = (1, 2, 4, 8)
 # The summary keys of the run at N the freshness test compares exactly (with H, Φ̄ at N).
 PINNED = ("mass_initial", "mass_final", "mass_shed", *judge.SHED_KEYS, "stopped", "t_rest", "t_final", "steps",
@@ -95,7 +98,29 @@ def build(names=None, folder=REFERENCE_DIR):
                 "safety": judge.SAFETY, "round_off": judge.ROUND_OFF, "cases_dir": str(CASES_DIR.name),
                 "cases": {name: cases[name] for name in CASES if name in cases}}
     manifest_path.write_text(json.dumps(manifest, indent=1, allow_nan=False) + "\n")
+    if folder == REFERENCE_DIR and DOC.exists():
+        text = DOC.read_text()
+        head, rest = text.split(BEGIN)
+        DOC.write_text(head + BEGIN + "\n" + case_table(manifest) + rest[rest.index(END):])
     return manifest
+
+
+def case_table(manifest):
+    """The cases, their reference's convergence and their tolerances, as a Markdown table."""
+    lines = ["| case | exercises | N … 8N | H: distance of N, 2N, 4N to the finest (exact) | tolerance H | "
+             "other tolerances (S × spread) | rests |", "|---|---|---|---|---|---|---|"]
+    for name, entry in manifest["cases"].items():
+        q = entry["quantities"]
+        errors = ", ".join(f"{e:.3g}" for e in q["H"]["errors"])
+        other = [f"Φ̄ {q['phi']['tolerance']:.3g}"] if "phi" in q else []
+        other += [f"{key.removeprefix('mass_shed_')} {q[key]['tolerance']:.3g}" for key in judge.SHED_KEYS
+                  if q[key]["tolerance"] > judge.ROUND_OFF]
+        other += [f"t_rest {q['t_rest']['tolerance']:.3g}"] if "t_rest" in q else []
+        rests = f"at t = {q['t_rest']['values'][0]:.4g} … {q['t_rest']['values'][-1]:.4g}" if "t_rest" in q else "no"
+        lines.append(f"| `{name}` | {entry['exercises']} | {entry['resolutions'][0]} … {entry['resolutions'][-1]} | "
+                     f"{errors}{' (exact)' if q['H']['reference'].startswith('exact') else ''} | "
+                     f"{q['H']['tolerance']:.3g} | {', '.join(other) or '–'} | {rests} |")
+    return "\n".join(lines) + "\n"
 
 
 if __name__ == "__main__":
