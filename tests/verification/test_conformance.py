@@ -146,6 +146,9 @@ def test_a_result_folder_is_read_back_as_the_format_says(tmp_path):
     (tmp_path / "summary.json").write_text(json.dumps({**summary, "format_version": 2}))
     with pytest.raises(ports.PortFailed, match="format_version 2; the suite reads 1"):
         ports.read_result(tmp_path)
+    (tmp_path / "summary.json").write_text(json.dumps({**summary, "stopped": "no"}))
+    with pytest.raises(ports.PortFailed, match="summary.json stopped must be true or false"):
+        ports.read_result(tmp_path)
     del summary["t_rest"]
     (tmp_path / "summary.json").write_text(json.dumps(summary))
     with pytest.raises(ports.PortFailed, match="summary.json lacks t_rest"):

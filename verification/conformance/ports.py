@@ -6,6 +6,7 @@ writes a result folder in the result format (docs/result-format.md). Either is a
 
 from dataclasses import dataclass
 import json
+import math
 import os
 import pathlib
 import shlex
@@ -118,6 +119,17 @@ def _inputs(case, tmp):
     return env
 
 
+_TYPES = {"stopped": "true or false", "t_rest": "a finite number or null"}
+
+
+def _typed(key, value):
+    if key == "stopped":
+        return isinstance(value, bool)
+    if key == "t_rest" and value is None:
+        return True
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
 def read_result(folder, mixture=False):
     """The Outcome of a result folder (summary.json and result.npz of format FORMAT_VERSION)."""
     folder = pathlib.Path(folder)
@@ -130,6 +142,12 @@ def read_result(folder, mixture=False):
         raise PortFailed(f"summary.json lacks {', '.join(missing)}")
     if summary["format_version"] != FORMAT_VERSION:
         raise PortFailed(f"summary.json has format_version {summary['format_version']!r}; the suite reads {FORMAT_VERSION}")
+    for key in KEYS[1:]:
+        value = summary[key]
+        if not _typed(key, value):
+            raise PortFailed(f"summary.json {key} must be {_TYPES.get(key, 'a finite number')} (got {value!r})")
+    if not summary["mass_initial"] > 0:
+        raise PortFailed(f"summary.json mass_initial must be > 0 (got {summary['mass_initial']!r})")
     try:
         with np.load(folder / "result.npz", allow_pickle=False) as data:
             arrays = {name: data[name] for name in data.files}
