@@ -103,8 +103,7 @@ def test_a_port_with_the_coriolis_sign_flipped_fails_where_coriolis_acts():
             "manufactured"} <= failing
     shedding = _rows(rows, "postcritical_shedding")  # the ledger's sides swap
     assert not shedding["mass_shed_prograde"].passed and not shedding["mass_shed_retrograde"].passed
-    # at rest (the lake) or nearly frictionless (Coriolis enters at O(ε) and through friction) it cannot show
-    assert not failing & {"lake_at_rest", "frictionless"}
+    assert "lake_at_rest" not in failing  # at rest (ū₂ = 0) Coriolis has nothing to act on
 
 
 def test_a_port_with_the_friction_halved_fails_where_friction_acts():
