@@ -54,10 +54,11 @@ def test_a_conforming_command_port_passes_bit_for_bit(tmp_path, capsys, importab
     assert all(r["same_n"] == 0.0 for r in report["rows"] if r["same_n"] is not None)
 
 
-def test_a_wrong_command_port_fails_the_case_that_catches_it(tmp_path, capsys, importable):
+def test_a_wrong_command_port_fails_the_case_that_catches_it(tmp_path, capsys, importable, monkeypatch):
     script = tmp_path / "halved.py"
     script.write_text(HALVED)
-    command = f"{sys.executable} {script} {{scene}} --out {{out}}"
+    monkeypatch.chdir(tmp_path)  # named relative to the current folder, though it runs in another
+    command = f"{sys.executable} halved.py {{scene}} --out {{out}}"
     assert main(["conform", "--command", command, "--cases", "precritical_rest,lake_at_rest",
                  "--out", str(tmp_path / "c")]) == 1
     assert _report(tmp_path / "c")["failed_cases"] == ["precritical_rest"]

@@ -80,6 +80,8 @@ def command(template):
         if placeholder not in template:
             raise ConformError(f"--command must contain {placeholder} (got {template!r}): e.g. "
                                "--command \"regolith run {scene} --out {out}\"")
+    # The command runs in a temporary folder: a word naming a file here (./port, port.py) is made absolute.
+    words = [str(pathlib.Path(w).resolve()) if "{" not in w and os.path.exists(w) else w for w in words]
     if shutil.which(words[0]) is None:
         raise ConformError(f"--command: {words[0]!r} is not an executable file or a command on PATH")
 
