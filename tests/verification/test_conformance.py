@@ -125,6 +125,14 @@ def test_a_port_without_the_pressure_term_passes_only_the_pressure_off_case():
     assert _rows(rows, "lake_at_rest")["run"].note.startswith("SceneError")  # it cannot run the lake at all
 
 
+def test_a_port_that_is_not_well_balanced_fails_only_the_lake_at_rest():
+    """The plain reconstruction (variables = "momentum", every other case's) on the lake: it moves."""
+    failing, rows = _failing(lambda scene, **kw: solve(scene.replace(variables="momentum"), **kw))
+    assert failing == {"lake_at_rest"}
+    lake = _rows(rows, "lake_at_rest")
+    assert not lake["stopped"].passed and not lake["H"].passed
+
+
 def test_a_port_that_breaks_the_mass_ledger_fails_it():
     def leaky(scene, **kw):
         result = solve(scene, **kw)
