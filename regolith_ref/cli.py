@@ -78,8 +78,9 @@ def _parser():
     where.add_argument("--scheduler", help="address of a Dask distributed scheduler to run on instead")
     conform = commands.add_parser("conform", help="judge a port by the conformance suite (docs/conformance.md)")
     port = conform.add_mutually_exclusive_group(required=True)
-    port.add_argument("--command", dest="port_command", help="a port's command line with {scene} and {out}, e.g. \"./port {scene} --out {out}\"")
-    port.add_argument("--backend", help="an in-process backend: numpy")
+    port.add_argument("--command", dest="port_command", metavar="CMD",
+                      help="a port's command line with {scene} and {out}, e.g. \"./port {scene} --out {out}\"")
+    port.add_argument("--backend", metavar="NAME", help="an in-process backend: numpy")
     conform.add_argument("--cases", help="comma-separated case names (default: every case)")
     conform.add_argument("--out", help="output folder for conformance.json")
     conform.add_argument("--force", action="store_true", help="replace an output folder this program wrote")
