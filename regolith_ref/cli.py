@@ -59,12 +59,13 @@ def _parser():
     analyze.add_argument("--omega", help="non-dimensional rotation rate ω, either sign")
     analyze.add_argument("--nu", help="surface angle ν in radians (needs --omega)")
     analyze.add_argument("--json", action="store_true", help="one JSON object on stdout")
-    run = commands.add_parser("run", help="evolve a scene (§4) and write result.npz, summary.json, deposit.png "
-                              "(and mixture.png for a [mixture] scene, §5)")
+    run = commands.add_parser("run", help="evolve a scene (§4) and write result.npz (or result.nc: output.format), "
+                              "summary.json, deposit.png (and mixture.png for a [mixture] scene, §5)")
     run.add_argument("scene", help="scene TOML file")
     run.add_argument("--out", required=True, help="output folder")
     run.add_argument("--json", action="store_true", help="also print the summary as JSON")
     run.add_argument("--force", action="store_true", help="replace an output folder this program wrote")
+    run.add_argument("--quiet", action="store_true", help="no progress bar (there is none off a terminal)")
     equi = commands.add_parser("equipotential", help="the equal-area equipotential deposit (4.4) of a scene")
     equi.add_argument("scene", help="scene TOML file")
     equi.add_argument("--out", required=True, help="output folder")
@@ -76,6 +77,15 @@ def _parser():
     where = sweep.add_mutually_exclusive_group()
     where.add_argument("--workers", help="local process pool size, an integer >= 1 (default: the CPU count)")
     where.add_argument("--scheduler", help="address of a Dask distributed scheduler to run on instead")
+    sweep.add_argument("--quiet", action="store_true", help="no progress bar (there is none off a terminal)")
+    plot = commands.add_parser("plot", help="the standard figures of a run: deposit, H(ν, t), mass ledger, moving fraction")
+    plot.add_argument("dir", help="a folder `regolith run` wrote")
+    plot.add_argument("--out", help="output folder (default: DIR/plots)")
+    plot.add_argument("--force", action="store_true", help="replace an output folder this program wrote")
+    animate = commands.add_parser("animate", help="a film of a run, a frame per stored snapshot (.gif, or .mp4 with ffmpeg)")
+    animate.add_argument("dir", help="a folder `regolith run` wrote")
+    animate.add_argument("--out", required=True, help="the film: a file ending in .gif or .mp4")
+    animate.add_argument("--force", action="store_true", help="replace an existing file")
     return parser
 
 
@@ -168,29 +178,10 @@ def _write_output(args, command, folder, compute, fill):
     return value
 
 
-def _progress_bar():
-    if not sys.stderr.isatty():
-        return None
-    shown = [-1]
-
-    def show(fraction):
-        percent = int(100 * fraction)
-        if percent != shown[0]:
-            shown[0] = percent
-            bar = "#" * (percent // 4)
-            print(f"\r[{bar:<25}] {percent:3d}%", end="" if percent < 100 else "\n", file=sys.stderr, flush=True)
-
-    return show
-
-
-def _end_bar():
-    """What ends a progress bar's line before a message (the bar is drawn only on a terminal)."""
-    return "\n" if sys.stderr.isatty() else ""
-
-
 def run(args):
+    from regolith_ref.progress import run_bar
     from regolith_ref.result import save
-    from regolith_ref.solver import solve
+    from regolith_ref.solver import runner
 
     from regolith_ref.scene import SceneError
 
@@ -198,7 +189,9 @@ def run(args):
 
     def compute():
         try:
-            return solve(scene, progress=_progress_bar())
+            controller = runner([scene])
+            with run_bar(controller, scene.t_end, args.quiet):
+                return controller.run()[0]
         except SceneError as error:  # refused before any step (numerics.max_steps): bad input, exit 2
             raise UsageError(str(error)) from None
         except FloatingPointError as error:  # the solver's step-collapse guard
@@ -247,6 +240,7 @@ def run_equipotential(args):
 def run_sweep(args):
     import os
 
+    from regolith_ref.progress import sweep_bar
     from regolith_ref.sweep import Sweep, SweepError, check_folder, executor as sweep_executor, \
         run_sweep as sweep_points
 
@@ -260,8 +254,9 @@ def run_sweep(args):
     except SweepError as error:
         raise UsageError(str(error)) from None
     try:
-        outcome = sweep_points(sweep, args.out, executor, workers=workers, force=args.force,
-                               progress=_progress_bar(), argv=args.argv)
+        with sweep_bar(len(sweep.points), args.quiet) as progress:
+            outcome = sweep_points(sweep, args.out, executor, workers=workers, force=args.force,
+                                   progress=progress, argv=args.argv)
     except BaseException as error:
         stop()
         return _sweep_stopped(error, args.force)
@@ -281,12 +276,26 @@ def _sweep_stopped(error, force):
     if isinstance(error, SweepError):
         raise UsageError(str(error)) from None
     if isinstance(error, KeyboardInterrupt):
-        print(f"{_end_bar()}regolith: interrupted; finished points are kept: {resume}", file=sys.stderr)
+        print(f"regolith: interrupted; finished points are kept: {resume}", file=sys.stderr)
         return 130
     if isinstance(error, Terminated):
         print(f"regolith: terminated; finished points are kept: {resume}", file=sys.stderr)
         return 143
     raise error
+
+
+def run_pictures(args):
+    """``regolith plot`` and ``regolith animate`` (``regolith_ref.pictures``)."""
+    from regolith_ref.pictures import PictureError, animate, plot
+
+    try:
+        if args.command == "plot":
+            plot(args.dir, args.out, force=args.force, argv=args.argv)
+        else:
+            animate(args.dir, args.out, force=args.force)
+    except PictureError as error:
+        raise UsageError(str(error)) from None
+    return 0
 
 
 def _dispatch(argv):
@@ -298,6 +307,8 @@ def _dispatch(argv):
         return run_equipotential(args)
     if args.command == "sweep":
         return run_sweep(args)
+    if args.command in ("plot", "animate"):
+        return run_pictures(args)
     out = analyze(args)
     print(json.dumps(out, allow_nan=False) if args.json else _table(out))
     return 0
@@ -335,7 +346,7 @@ def main(argv=None):
             print(f"regolith: error: {error}", file=sys.stderr)
             return 1
         except KeyboardInterrupt:
-            print(f"{_end_bar()}regolith: interrupted; nothing was written", file=sys.stderr)
+            print("regolith: interrupted; nothing was written", file=sys.stderr)
             return 130
         except Terminated:
             print("regolith: terminated; nothing was written", file=sys.stderr)

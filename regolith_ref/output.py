@@ -28,9 +28,10 @@ MARKER = ".regolith-output"
 FORMAT = 1
 # What each command writes: a marked folder holding anything else is not replaced.
 WRITES = {
-    "run": {"result.npz", "summary.json", "deposit.png", "mixture.png"},
+    "run": {"result.npz", "result.nc", "summary.json", "deposit.png", "mixture.png", "plots"},  # plots: `regolith plot`
     "equipotential": {"equipotential.npz"},
-    "sweep": {"grid.json", "points", "sweep.csv", "sweep.json", *(f"{key}.png" for key in PLOTTABLE_KEYS)},
+    "sweep": {"grid.json", "points", "sweep.csv", "sweep.json", "sweep.nc", *(f"{key}.png" for key in PLOTTABLE_KEYS)},
+    "plot": {"deposit.png", "space_time.png", "mass.png", "moving.png"},
 }
 
 

@@ -76,6 +76,12 @@ class Result:
         return {"nu": self.nu, "t": self.t, "H": self.H, "h": self.h, "u": self.u, "q1": self.q1,
                 "q2": self.q2, **self.shed, **({"phi": self.phi} if self.phi is not None else {}), **self.history}
 
+    def to_xarray(self):
+        """The result as an ``xarray.Dataset``: what ``result.nc`` holds (``regolith_ref.netcdf``)."""
+        from regolith_ref.netcdf import to_dataset
+
+        return to_dataset(self)
+
 
 def _umask():
     mask = os.umask(0)
@@ -101,16 +107,29 @@ def _atomic_write(path, write):
 
 
 def save(result, directory):
-    """Write ``result.npz`` and ``summary.json`` into ``directory``, each atomically."""
+    """Write ``summary.json`` and, as the scene's ``output.format`` says, ``result.npz`` (its
+    arrays and the scene as JSON text, ``scene``), ``result.nc`` (``regolith_ref.netcdf``) or
+    both into ``directory``, each atomically."""
+    from regolith_ref.scene_record import scene_json
+
     directory = pathlib.Path(directory)
+    form = result.scene.output_format
 
     def npz(tmp):
         with open(tmp, "wb") as stream:
-            np.savez(stream, **result.arrays())
+            np.savez(stream, **result.arrays(), scene=np.array(scene_json(result.scene)))
+
+    def netcdf(tmp):
+        from regolith_ref.netcdf import write
+
+        write(result, tmp)
 
     def summary(tmp):
         pathlib.Path(tmp).write_text(json.dumps(result.summary, indent=2, allow_nan=False) + "\n")
 
-    _atomic_write(directory / "result.npz", npz)
+    if form in ("npz", "both"):
+        _atomic_write(directory / "result.npz", npz)
+    if form in ("netcdf", "both"):
+        _atomic_write(directory / "result.nc", netcdf)
     _atomic_write(directory / "summary.json", summary)
 

@@ -27,6 +27,8 @@ _FEW_CELLS = ("on fewer cells a wet/dry front is one cell wide and its near-empt
 LIMITERS = ("minmod", "mc", "none")
 INTEGRATORS = ("ssp-rk2", "ssp-rk3")
 VARIABLES = ("momentum", "velocity", "equilibrium")
+# What a run writes beside summary.json (regolith_ref.result.save): result.npz, result.nc or both.
+OUTPUT_FORMATS = ("npz", "netcdf", "both")
 # Far beyond the paper's ranges (|ω| ~ ω_sh ≈ 1, H ~ 1) yet far from overflow and underflow: at
 # |ω| = 1e6 on μ_E = 50 the effective gravity is ~1e33 (ω² cosh²μ_E); H = 1e±300 breaks the first step.
 OMEGA_MAX = 1e6
@@ -81,6 +83,7 @@ class Scene:
     pressure: bool = True
     shedding: bool = True
     output_times: tuple = ()
+    output_format: str = "npz"
     mixture: Mixture | None = None
     # The work budget: a run whose first CFL step predicts more steps to t_end is refused up front
     # (``solver``), and a run that reaches it anyway stops with stop_reason = "max_steps". The
@@ -172,7 +175,7 @@ _TABLES = {
                  "max_steps": "max_steps", "max_snapshot_gb": "max_snapshot_gb"},
     "physics": {"coriolis": "coriolis", "curvature": "curvature", "pressure": "pressure",
                 "shedding": "shedding"},
-    "output": {"times": "output_times"},
+    "output": {"times": "output_times", "format": "output_format"},
     "mixture": {"small_fraction": "small_fraction", "eta": "eta"},
 }
 _KEY = {name: f"{table}.{key}" for table, keys in _TABLES.items() for key, name in keys.items()}
@@ -290,6 +293,8 @@ def _validate(scene):
         raise SceneError(f"numerics.max_snapshot_gb = {scene.max_snapshot_gb:g}: the snapshots would take about "
                          f"{gigabytes:.3g} GB ({len(scene.times)} output times x numerics.cells = {scene.cells}); "
                          "ask for fewer output.times or cells, or raise numerics.max_snapshot_gb")
+    if not isinstance(scene.output_format, str) or scene.output_format not in OUTPUT_FORMATS:
+        raise SceneError(f"output.format must be one of {', '.join(OUTPUT_FORMATS)} (got {scene.output_format!r})")
     if scene.mixture is not None:
         if not isinstance(scene.mixture, Mixture):
             raise SceneError("mixture must be a Mixture")
