@@ -22,6 +22,8 @@ The output folder ``DIR``:
   and the summary, or the error that stopped it (a failing point does not stop the others);
 - ``sweep.csv``, ``sweep.json``: one row per point, in grid order: ``point``, the swept
   values, the summary keys (``SUMMARY_KEYS`` first, then the others ``solve`` returns), ``error``;
+- ``sweep.nc``: the same table as a NetCDF4 grid, a dimension per swept key
+  (``regolith_ref.sweep_dataset``);
 - ``<key>.png``: each plotted key against the first swept key, a curve per combination of
   the others.
 
@@ -39,7 +41,7 @@ process pool, or a Dask cluster through ``distributed.Client.get_executor()``.
 """
 
 from concurrent.futures import as_completed
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 import csv
 import io
 import itertools
@@ -82,13 +84,14 @@ class Sweep:
     points: tuple
     plot: tuple
     sources: tuple = field(default=(), compare=False)
+    values: tuple = field(default=(), compare=False)  # each swept key's list, in order: the grid's axes
 
     @classmethod
     def from_toml(cls, path):
         path = pathlib.Path(path)
         mapping = _read_toml(path, "sweep file")
         sweep = cls.from_dict(mapping, path.parent)
-        return cls(sweep.keys, sweep.points, sweep.plot, (path, *sweep.sources))
+        return replace(sweep, sources=(path, *sweep.sources))
 
     @classmethod
     def from_dict(cls, mapping, root):
@@ -110,7 +113,7 @@ class Sweep:
         width = max(4, len(str(len(combos) - 1)))
         points = tuple(Point(f"{i:0{width}d}", dict(zip(keys, combo)), _point_scene(base, keys, combo))
                        for i, combo in enumerate(combos))
-        return cls(keys=keys, points=points, plot=tuple(plot), sources=sources)
+        return cls(keys=keys, points=points, plot=tuple(plot), sources=sources, values=tuple(map(tuple, axes.values())))
 
     def grid(self):
         """What ``grid.json`` holds (JSON types: a folder holds the same sweep iff it is equal)."""
@@ -331,6 +334,9 @@ def _write_tables(sweep, out, rows):
     writer.writerows([_cell(row.get(c)) for c in columns] for row in rows)
     _atomic_write(out / "sweep.csv", lambda tmp: pathlib.Path(tmp).write_text(text.getvalue()))
     _write_json(out / "sweep.json", {"columns": columns, "rows": [{c: row.get(c) for c in columns} for row in rows]})
+    from regolith_ref.sweep_dataset import write_sweep_dataset
+
+    _atomic_write(out / "sweep.nc", lambda tmp: write_sweep_dataset(sweep, rows, columns, tmp))
     if sweep.plot:
         from regolith_ref.sweep_plot import sweep_figure
 
