@@ -6,6 +6,8 @@ import functools
 import io
 import pathlib
 
+import pytest
+
 from regolith_ref import Scene
 from regolith_ref.cli import main
 from regolith_ref import progress
@@ -23,8 +25,13 @@ class Terminal(io.StringIO):
 SCENE = Scene(omega=0.5, delta_deg=2.0, cells=32, t_end=2.0)
 
 
-def test_a_run_bar_on_a_terminal_shows_time_of_t_end_steps_and_moving_fraction(monkeypatch):
-    monkeypatch.setattr(progress, "tqdm", functools.partial(progress.tqdm, mininterval=0))  # draw every step
+@pytest.fixture
+def every_redraw(monkeypatch):
+    """tqdm redraws at most every 0.1 s: a test's short run would draw nothing."""
+    monkeypatch.setattr(progress, "tqdm", functools.partial(progress.tqdm, mininterval=0))
+
+
+def test_a_run_bar_on_a_terminal_shows_time_of_t_end_steps_and_moving_fraction(every_redraw):
     stream = Terminal()
     controller = runner([SCENE])
     with run_bar(controller, SCENE.t_end, stream=stream):
@@ -38,7 +45,7 @@ def test_a_run_bar_on_a_terminal_shows_time_of_t_end_steps_and_moving_fraction(m
     assert controller.progress is None  # the callback is removed with the bar
 
 
-def test_no_bar_off_a_terminal_or_with_quiet():
+def test_no_bar_off_a_terminal_or_with_quiet(every_redraw):
     assert not shown(False, io.StringIO()) and not shown(True, Terminal()) and shown(False, Terminal())
     for stream, quiet in ((io.StringIO(), False), (Terminal(), True)):
         controller = runner([SCENE])
@@ -49,7 +56,7 @@ def test_no_bar_off_a_terminal_or_with_quiet():
             assert update is None
 
 
-def test_a_sweep_bar_counts_points():
+def test_a_sweep_bar_counts_points(every_redraw):
     stream = Terminal()
     with sweep_bar(4, stream=stream) as update:
         update(0.5)
