@@ -160,6 +160,9 @@ def build(root=None):
             path = target / f"{notebook}.py"
             path.write_text(render_module(notebook))
             written.append(path)
+    from derivation import document  # reports/derivation.md: the notebooks as equations
+
+    written.append(document.write(ROOT if root is None else root, [n for names in TARGETS.values() for n in names]))
     return written
 
 

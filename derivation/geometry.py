@@ -72,3 +72,10 @@ EXPORTS = [
     ("alpha", alpha, (mu_e,), "Curvature coefficient α = sinh μ_E cosh μ_E, (2.14a)."),
     ("beta", beta, (nu,), "Metric coefficient β = sin ν cos ν = ½ ∂g/∂ν, (2.14b)."),
 ]
+# The paper's equation and printed form beside each export (reports/derivation.md, derivation.document).
+PAPER = [
+    ("metric_g", "(2.12)", g_printed),
+    ("sqrt_g", "(2.12), (2.20)", sp.sqrt(g_printed)),
+    ("alpha", "(2.14a)", alpha_printed),
+    ("beta", "(2.14b)", beta_printed),
+]

@@ -229,3 +229,10 @@ EXPORTS = [
     ("gravity_b1", b1_solver, (nu, mu_e, omega, A1, A2), "Normal effective gravity b₁, (3.2)."),
     ("gravity_b2", b2_solver, (nu, mu_e, omega, omega_th_sq), "Tangential effective gravity b₂, (3.7)."),
 ]
+# The paper's equation and printed form beside each export (reports/derivation.md, derivation.document).
+PAPER = [
+    ("shape_A1", "(2.5b)", A1_printed),
+    ("shape_A2", "(2.5c)", A2_printed),
+    ("gravity_b1", "(3.2)", b1_printed),
+    ("gravity_b2", "(3.7)", b2_printed),
+]

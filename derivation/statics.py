@@ -160,3 +160,10 @@ EXPORTS = [
     ("static_bound_lower", f_minus, (nu, mu_e, tan_delta, A1, A2, omega_th_sq),
      "f⁻(ν): ω² above which regolith at ν stays put when ω < ω_th (sc > d₀), from (3.6)."),
 ]
+# The paper's equation and printed form beside each export (reports/derivation.md, derivation.document).
+PAPER = [
+    ("basal_pressure_factor", "(2.33b)", psi),
+    ("lift_off_far", "(3.11)", printed[1].subs(root_D, sp.sqrt(disc))),
+    ("lift_off_near", "(3.11)", printed[0].subs(root_D, sp.sqrt(disc))),
+    ("earth_pressure_active", "(2.38)", k_active_printed),
+]
