@@ -59,16 +59,16 @@ def test_run_writes_result_summary_and_plot(scene_file, tmp_path, capsys):
 
 def test_run_warns_when_a_deposit_at_rest_is_not_admissible(scene_file, tmp_path, capsys, monkeypatch):
     """A deposit at rest that the yield criterion says cannot rest is written, and said so."""
-    from regolith_ref import solver
+    from regolith_ref.controller import Controller  # `regolith run` runs a solver.runner (its progress bar reads it)
 
-    real = solver.solve
+    real = Controller.run
 
-    def inadmissible(*args, **kwargs):
-        result = real(*args, **kwargs)
-        result.summary.update(stopped=True, admissible=False, yield_ratio_max=1.0, yield_ratio_profile_max=2.5)
-        return result
+    def inadmissible(self):
+        results = real(self)
+        results[0].summary.update(stopped=True, admissible=False, yield_ratio_max=1.0, yield_ratio_profile_max=2.5)
+        return results
 
-    monkeypatch.setattr(solver, "solve", inadmissible)
+    monkeypatch.setattr(Controller, "run", inadmissible)
     assert main(["run", str(scene_file), "--out", str(tmp_path / "out")]) == 0
     err = capsys.readouterr().err
     assert "not admissible" in err and "2.5" in err and len(err.strip().splitlines()) == 1
@@ -154,12 +154,12 @@ def test_a_run_beyond_the_work_budget_is_refused_with_exit_2(tmp_path, capsys):
 
 def test_a_run_the_solver_cannot_follow_exits_1_saying_what_to_change(scene_file, tmp_path, capsys, monkeypatch):
     """The step-collapse guard's FloatingPointError (a state leaving the model's range) is a runtime failure."""
-    from regolith_ref import solver
+    from regolith_ref.controller import Controller
 
-    def collapsing(*args, **kwargs):
+    def collapsing(self):
         raise FloatingPointError("scene 0: the step size collapsed at t = 1e-14")
 
-    monkeypatch.setattr(solver, "solve", collapsing)
+    monkeypatch.setattr(Controller, "run", collapsing)
     _one_line(capsys, 1, ["run", str(scene_file), "--out", str(tmp_path / "out")], "change the scene")
     assert not (tmp_path / "out").exists()
 

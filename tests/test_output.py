@@ -65,6 +65,7 @@ def _no_solving(monkeypatch):
         raise AssertionError("solved before the output location was checked")
 
     monkeypatch.setattr(solver, "solve", refuse)
+    monkeypatch.setattr(solver, "runner", refuse)  # what `regolith run` calls
     monkeypatch.setattr(sweep, "solve", refuse)
     # the package exports the function under the module's name
     monkeypatch.setattr(importlib.import_module("regolith_ref.equipotential"), "equipotential", refuse)
