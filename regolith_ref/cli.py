@@ -295,6 +295,8 @@ def run_pictures(args):
             animate(args.dir, args.out, force=args.force)
     except PictureError as error:
         raise UsageError(str(error)) from None
+    except RuntimeError as error:  # ffmpeg refused the frames
+        raise RunError(f"{error}: name a .gif instead (written through Pillow)") from None
     return 0
 
 

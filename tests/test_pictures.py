@@ -124,3 +124,12 @@ def test_a_folder_without_a_result_exits_2(tmp_path, capsys, command):
     _one_line_exit_2(capsys, argv, "holds no")
     _one_line_exit_2(capsys, [command[0], str(tmp_path / "missing"), *argv[2:]], "is not a folder")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["empty"] and not any((tmp_path / "empty").iterdir())
+
+
+def test_an_ffmpeg_that_fails_exits_1_with_one_line_and_leaves_nothing(run_dir, tmp_path, capsys, monkeypatch):
+    """An ffmpeg that exits non-zero (here: `false`) is a runtime failure: exit 1, no file, no temporary."""
+    monkeypatch.setattr(film, "ffmpeg", lambda: "false")
+    assert main(["animate", str(run_dir), "--out", str(tmp_path / "flow.mp4")]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "ffmpeg failed" in err
+    assert not any(tmp_path.iterdir())
