@@ -2,7 +2,8 @@
 made and valid (PNG figures; a GIF of one frame per snapshot), written atomically and never over an
 existing output without --force; bad input exits 2 with one line and writes nothing."""
 
-import pathlib
+import shutil
+import subprocess
 
 import numpy as np
 import pytest
@@ -100,6 +101,10 @@ def test_animate_writes_an_mp4_with_ffmpeg(run_dir, tmp_path):
     out = tmp_path / "flow.mp4"
     assert main(["animate", str(run_dir), "--out", str(out)]) == 0
     assert out.read_bytes()[4:8] == b"ftyp"
+    if shutil.which("ffprobe"):
+        probe = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                                "stream=nb_read_frames", "-of", "csv=p=0", str(out)], capture_output=True, text=True)
+        assert probe.stdout.strip() == str(open_result(run_dir).t.size)
 
 
 @pytest.mark.parametrize("name", ["flow.avi", "flow", "flow.png"])
