@@ -26,11 +26,11 @@ def run_bar(controller, t_end, quiet=False, stream=None):
         yield
         return
     bar = tqdm(total=float(t_end), unit="t", leave=False, file=stream or sys.stderr, dynamic_ncols=True,
-               bar_format="t = {n:.4g} of {total:.4g} |{bar}| {postfix} [{elapsed}<{remaining}]")
+               bar_format="t = {n:.4g} of {total:.4g} |{bar}|{postfix} [{elapsed}<{remaining}]")
 
     def update(fraction):
         bar.n = fraction * float(t_end)
-        bar.set_postfix_str(f"steps {int(controller.steps[0])}, moving {controller.history[-1][1][0]:.3f}",
+        bar.set_postfix_str(f"steps {int(controller.steps[0])}, moving {controller.history[-1][1][0]:.3g}",
                             refresh=False)
         bar.update(0)  # redraws at most every bar.mininterval seconds
 

@@ -1,7 +1,7 @@
 """A sweep's table as an xarray Dataset, the layout of ``sweep.nc``: one dimension per swept key
 (named as in the sweep file, e.g. ``rotation.omega``; its coordinate holds the swept values in
 file order) and one variable per column of ``sweep.csv`` on that grid, so that
-``ds.shed_fraction.plot.line(x="rotation.omega")`` draws figure 13(a).
+``ds.shed_fraction.plot(hue="regolith.delta_deg")`` draws figure 13(a) (a curve against ω per δ).
 
 Numbers are float64 with NaN where a point failed or the summary holds null (``t_rest`` of a
 run that did not come to rest); true/false are 1/0 (NaN for a failed point); text (``point``,

@@ -76,3 +76,41 @@ def test_one_progress_library_and_no_hand_written_bar():
     cli = (ROOT / "regolith_ref" / "cli.py").read_text()
     assert "_progress_bar" not in cli and "\\r[" not in cli
     assert "from tqdm import tqdm" in (ROOT / "regolith_ref" / "progress.py").read_text()
+
+
+def _on_a_terminal(tmp_path, *argv):
+    """What `regolith ARGV` writes on a pseudo-terminal (110 columns: a fresh one has none)."""
+    import fcntl
+    import os
+    import pty
+    import struct
+    import subprocess
+    import sys
+    import termios
+
+    master, slave = pty.openpty()
+    fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 110, 0, 0))
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    process = subprocess.Popen([sys.executable, "-m", "regolith_ref.cli", *argv], cwd=tmp_path, env=env,
+                               stdin=slave, stdout=slave, stderr=slave)
+    os.close(slave)
+    out = bytearray()
+    while True:
+        try:
+            data = os.read(master, 4096)
+        except OSError:  # EIO: the child closed the terminal
+            break
+        if not data:
+            break
+        out.extend(data)
+    os.close(master)
+    assert process.wait(timeout=120) == 0
+    return out.decode(errors="replace")
+
+
+def test_regolith_run_draws_its_bar_on_a_terminal_and_not_with_quiet(tmp_path):
+    scene = tmp_path / "s.toml"
+    scene.write_text('[body]\nmu_e = 0.4\n[rotation]\nomega = 0.5\n[regolith]\ndelta_deg = 2.0\n'
+                     '[initial]\nkind = "uniform"\n[numerics]\ncells = 32\nt_end = 1.0\n')
+    assert "t = 0 of 1 |" in _on_a_terminal(tmp_path, "run", str(scene), "--out", "a")
+    assert _on_a_terminal(tmp_path, "run", str(scene), "--out", "b", "--quiet") == ""

@@ -1,5 +1,5 @@
 """sweep.nc (regolith_ref.sweep_dataset): a dimension per swept key, each table column a variable
-on that grid holding the same numbers as sweep.json, and `.plot.line` draws figure 13(a)."""
+on that grid holding the same numbers as sweep.json, and `.plot(hue=...)` draws figure 13(a)."""
 
 import json
 import math
@@ -14,8 +14,7 @@ from regolith_ref.sweep import Sweep
 
 matplotlib.use("Agg")
 
-# Three ω (across ω_sh ≈ 1.06) × two δ = φ, as figure 13(a) on a coarse grid; one point fails
-# validation nowhere, so every row has numbers.
+# Three ω (across ω_sh ≈ 1.06) × two δ = φ, as figure 13(a) on a coarse grid; no point fails.
 SWEEP = """
 plot = ["shed_fraction"]
 [sweep]
@@ -73,10 +72,10 @@ def test_every_cell_of_sweep_nc_is_the_table_row_of_its_point(swept):
         assert float(ds["shed_fraction"].max()) > 0.0 and float(ds["shed_fraction"].min()) == 0.0
 
 
-def test_shed_fraction_plot_line_draws_a_curve_per_delta_against_omega(swept):
+def test_shed_fraction_plot_draws_figure_13a_a_curve_per_delta_against_omega(swept):
     _, out = swept
     with xr.open_dataset(out / "sweep.nc") as ds:
-        lines = ds.shed_fraction.plot.line(x="rotation.omega")
+        lines = ds.shed_fraction.plot(hue="regolith.delta_deg")
         assert len(lines) == 2
         assert lines[0].get_xdata().tolist() == [0.9, 1.1, 1.2]
         assert lines[1].get_ydata().tolist() == ds.shed_fraction.sel({"regolith.delta_deg": 30.0}).values.tolist()
