@@ -60,3 +60,12 @@ def test_every_assert_of_a_notebook_is_listed():
 def test_the_errata_appear_under_the_notebook_that_proves_them():
     assert "(3.9) The static band" in _section("statics") and "**Printed:**" in _section("statics")
     assert "(2.5) K[s], E[s]" in _section("gravity")
+
+
+def test_every_notebook_is_in_jupytext_percent_format():
+    """Jupyter (through jupytext) opens them as notebooks: a Markdown cell first (the title the
+    document shows), then `# %%` code cells; no code before the first cell marker."""
+    for name in NOTEBOOKS:
+        lines = (build.ROOT / "derivation" / f"{name}.py").read_text().splitlines()
+        assert lines[0] == "# %% [markdown]" and lines[1].startswith("# # "), name
+        assert sum(line.startswith("# %%") and "[markdown]" not in line for line in lines) >= 1, name
