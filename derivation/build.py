@@ -3,12 +3,17 @@
 Every notebook module exports ``EXPORTS``, a list of (name, expression(s), arguments,
 docstring). Each becomes a plain NumPy function with common subexpressions eliminated, written
 to ``regolith_ref/_generated/<notebook>.py`` (the manufactured solutions, which only tests and
-reports use, to ``verification/_generated/``) behind a do-not-edit header. The output depends
+reports use, to ``verification/_generated/``) behind a do-not-edit header. The printer formats as
+it prints (small integer powers as products, x⁻¹ as 1/x: NumPy's array power with exponent −1
+is its reciprocal, bit for bit), and each printed expression goes through ``formatted``, which
+keeps its syntax tree (every operation and its order) and writes it with only the parentheses
+the tree needs. The output depends
 only on the expressions (no dates, no versions), so reruns are byte-identical; ``--check DIR``
 writes below DIR instead, for the freshness test.
 """
 
 import argparse
+import ast
 import importlib
 import pathlib
 import sys
@@ -20,7 +25,8 @@ from sympy.printing.precedence import PRECEDENCE
 from derivation.program import Program
 from derivation.special import SCIPY_NAMES
 
-NOTEBOOKS = ("geometry", "gravity", "statics", "balance", "kernels", "shallow_water")
+NOTEBOOKS = ("geometry", "gravity", "statics", "closure", "conservation", "at_rest", "variables", "mixture", "kernels",
+             "shallow_water")
 # Manufactured solutions serve only the tests and reports: generated outside the runtime package.
 VERIFICATION_NOTEBOOKS = ("mms", "mixture_mms")
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -69,10 +75,13 @@ class KernelPrinter(NumPyPrinter):
 
     def _print_Pow(self, expr, rational=False):
         # Small integer powers as products: NumPy sends x**3, x**4, x**-2 … to pow(), ten times
-        # the cost of a multiplication, and these sit in the solver's inner loop.
+        # the cost of a multiplication, and these sit in the solver's inner loop. x**-1 as 1/x:
+        # NumPy's array power with exponent −1 is its reciprocal, bit for bit.
         n = expr.exp
+        if n == -1:
+            return f"(1/{self.parenthesize(expr.base, PRECEDENCE['Mul'], strict=True)})"
         if n.is_Integer and 3 <= abs(int(n)) <= 4 or n == -2:
-            base = self.parenthesize(expr.base, 1000)
+            base = self.parenthesize(expr.base, PRECEDENCE["Mul"], strict=True)
             product = "*".join([base] * abs(int(n)))
             return f"({product})" if n > 0 else f"(1/({product}))"
         return super()._print_Pow(expr, rational=rational)
@@ -95,6 +104,13 @@ class ProgramPrinter(KernelPrinter):
         return super()._print_Add(expr, order=order)
 
 
+def formatted(text):
+    """One printed expression through the formatter: Python's own unparser, which writes the
+    parsed expression back with the parentheses its tree needs and no others. The tree, and with
+    it every operation and its order, is the printer's; only the text changes."""
+    return ast.unparse(ast.parse(text, mode="eval"))
+
+
 def render_program(name, program, args, doc):
     """One generated function from a ``Program``: its steps in order, then its results."""
     printer = ProgramPrinter({"fully_qualified_modules": True, "inline": True})
@@ -107,7 +123,7 @@ def render_program(name, program, args, doc):
         for symbol in rhs.free_symbols:
             last_use[symbol] = i
     for i, (lhs, rhs) in enumerate(program.steps):
-        lines.append(f"    {lhs} = {printer.doprint(rhs)}")
+        lines.append(f"    {lhs} = {formatted(printer.doprint(rhs))}")
         dead = sorted(str(s) for s, j in last_use.items() if j == i and s in dict(program.steps)
                       and s not in program.results)
         if dead:
@@ -126,8 +142,8 @@ def render_function(name, exprs, args, doc, printer):
     replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("_x"), order="canonical")
     ops = sum(sp.count_ops(e) for _, e in replacements) + sum(sp.count_ops(e) for e in reduced)
     lines = [f"def {name}({', '.join(str(a) for a in args)}):", f'    """{doc}', "", f"    Operations: {ops}.", '    """']
-    lines += [f"    {lhs} = {printer.doprint(rhs)}" for lhs, rhs in replacements]
-    values = ", ".join(printer.doprint(e) for e in reduced)
+    lines += [f"    {lhs} = {formatted(printer.doprint(rhs))}" for lhs, rhs in replacements]
+    values = ", ".join(formatted(printer.doprint(e)) for e in reduced)
     lines.append(f"    return {values}" if not many else f"    return ({values})")
     return "\n".join(lines) + "\n"
 

@@ -39,7 +39,7 @@ assert vanishes((b2 - b2_printed).subs(mu_e, mu), mu, nu), "(3.7)"
 
 # %% [markdown]
 # b is a gradient: b = −∇Φ with the effective potential Φ = ½[(A₁−ω²)x² + (A₂−ω²)y²], so the
-# tangential gravity is b₂ = −(1/√g) ∂Φ/∂ν. The equipotential closed form in `balance` uses this.
+# tangential gravity is b₂ = −(1/√g) ∂Φ/∂ν. The equipotential closed form in `at_rest` uses this.
 
 # %%
 potential = ((A1 - omega**2) * x**2 + (A2 - omega**2) * y**2) / 2

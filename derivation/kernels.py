@@ -1,7 +1,8 @@
 # %% [markdown]
 # # The kernels the solver calls (§4): the fused face and cell kernels and their straight-line programs
 #
-# The conservation form, its sources and speeds are derived in ``balance``; here they are composed
+# The conservation form, its sources and speeds are derived in ``conservation`` and ``variables``, the
+# mixture's flux in ``mixture``; here they are composed
 # into what the KT solver evaluates per face and per cell, and written as ``Program``s whose
 # geometry-only factors are coefficients evaluated once per scene. Each program is asserted equal
 # to the fused kernel it replaces; ``python -m derivation.build`` writes them to
@@ -10,10 +11,12 @@
 # %%
 import sympy as sp
 
-from derivation.balance import (ALPHA, B1, B2, BB, CURV, PRES, GG, M, PSI, Q1, Q1dot, Q2dot, SQRT, TOL, U, Hh, Uu, Sf, Sp, curvature_m,
-                                disc_primitive, eps, flux_mass_m, flux_pressure_m, flux_transport_m,
-                                half_trace_primitive, k, momentum_tendency, psi_primitive, sigma, tan_delta,
-                                velocity_desingularised)
+from derivation.at_rest import CURV, PRES
+from derivation.closure import ALPHA, B1, GG, Uu, eps, k, psi_primitive, sigma, tan_delta
+from derivation.conservation import B2, BB, PSI, Q1, Hh, Sf, Sp, disc_primitive, half_trace_primitive
+from derivation.mixture import F1_face, Phi, big_speed_factor, eta, small_flux_m
+from derivation.variables import (M, Q1dot, Q2dot, SQRT, TOL, U, curvature_m, flux_mass_m, flux_pressure_m,
+                                  flux_transport_m, momentum_tendency, velocity_desingularised)
 from derivation.gravity import omega
 from derivation.program import Program
 
@@ -162,4 +165,11 @@ EXPORTS = [
      "In a cell (q₁, m, v = √g ū₂), with the ``cell_coefficients``: ψ (2.33b), the sources of (4.3) but "
      "friction (gravity, curvature × c_curv, pressure × c_curv c_pres) and the friction bound "
      "q₁|min(ψ, 0)| tan δ."),
+    ("flux_pressure_m", flux_pressure_m, (Q1, GG, PSI, eps, k),
+     "Pressure part of the momentum flux of (4.3), −εkψq₁²/(2g): the centre pressures of the yield test."),
+    ("momentum_from_velocity", SQRT * Q1 * U, (Q1, U, SQRT), "m = √g q₁ ū₂ = g^{3/2} h ū₂, (4.1): a face's m from its ū₂."),
+    ("small_flux", small_flux_m.subs(M, GG * F1_face), (Phi, F1_face, eta),
+     "Small-grain flux (5.6) from the face's mass flux F₁ = m/g and Φ̄: F₁Φ̄(1 − (1 − η)(1 − Φ̄))."),
+    ("big_speed_factor", big_speed_factor, (Phi, eta),
+     "Mean speed of the big grains over the bulk's, 1 + (1 − η)Φ̄ (inverse grading (5.5)): bounds every speed of §5."),
 ]

@@ -4,7 +4,7 @@
 # Smooth periodic exact fields H = √g h > 0, ū₂ > 0 (one sign, so friction is smooth) and a
 # small-grain fraction Φ̄ strictly inside (0, 1); SymPy computes the residuals (s₁, s₂, s₃)
 # they leave in (4.2), (4.3) and (5.6), built from the derivation's own flux and source
-# (``balance.flux_and_source``) and the printed mixture flux (``balance.printed_56``), never
+# (``conservation.flux_and_source``) and the printed mixture flux (``mixture.printed_56``), never
 # typed in. Every bulk term is on; the solver's physics switches are covered by the bulk
 # manufactured solutions (derivation/mms.py), and q₃ does not feed back into the bulk.
 # Like the bulk ones, the model takes one earth-pressure coefficient k (φ = δ: k_act = k_pass).
@@ -12,12 +12,13 @@
 # %%
 import sympy as sp
 
-from derivation import balance as Bl
+from derivation.closure import eps, k, t_, tan_delta
+from derivation.conservation import GG, Q1, Q2, flux_and_source
 from derivation.geometry import alpha, beta, metric_g, mu_e, nu, sqrt_g
 from derivation.gravity import A1, A2, b1_solver, b2_solver, omega, omega_th_sq
+from derivation.mixture import Q3, eta, printed_56
 
-t = Bl.t_
-eta = Bl.eta
+t = t_
 
 # %% [markdown]
 # ## The exact fields
@@ -39,11 +40,11 @@ assert sp.maximum(phi_exact.subs(t, 0), nu, sp.Interval(0, 2 * sp.pi)) == sp.Rat
 
 # %%
 q1 = metric_g * h_exact
-q2 = sqrt_g * q1 * u_exact + Bl.eps * omega * q1**2
+q2 = sqrt_g * q1 * u_exact + eps * omega * q1**2
 q3 = q1 * phi_exact
 psi = alpha * u_exact**2 / metric_g + sqrt_g * (b1_solver + 2 * omega * u_exact)
-F1, F2, S_friction, S_curvature, S_pressure = Bl.flux_and_source(q1, q2, metric_g, beta, psi, 1)
-F3 = Bl.printed_56.subs({Bl.Q1: q1, Bl.Q2: q2, Bl.Q3: q3, Bl.GG: metric_g}, simultaneous=True)
+F1, F2, S_friction, S_curvature, S_pressure = flux_and_source(q1, q2, metric_g, beta, psi, 1)
+F3 = printed_56.subs({Q1: q1, Q2: q2, Q3: q3, GG: metric_g}, simultaneous=True)
 S2 = S_friction + S_curvature + S_pressure + sqrt_g * b2_solver * q1
 s1 = sp.diff(q1, t) + sp.diff(F1, nu)  # (4.2)
 s2 = sp.diff(q2, t) + sp.diff(F2, nu) - S2  # (4.3)
@@ -56,14 +57,14 @@ s3 = sp.diff(q3, t) + sp.diff(F3, nu)  # (5.6)
 # %%
 assert sp.simplify((F3 - phi_exact * F1).subs(eta, 1)) == 0
 c = sp.Symbol("c", positive=True)
-F3_uniform = Bl.printed_56.subs({Bl.Q1: q1, Bl.Q2: q2, Bl.Q3: c * q1, Bl.GG: metric_g, eta: 1}, simultaneous=True)
+F3_uniform = printed_56.subs({Q1: q1, Q2: q2, Q3: c * q1, GG: metric_g, eta: 1}, simultaneous=True)
 assert sp.simplify(sp.diff(c * q1, t) + sp.diff(F3_uniform, nu) - c * s1) == 0
 
 # %% [markdown]
 # ## What the tests and reports evaluate (``verification/_generated/mixture_mms.py``)
 
 # %%
-SOURCE_ARGS = (nu, t, mu_e, omega, Bl.eps, Bl.tan_delta, Bl.k, A1, A2, omega_th_sq, eta)
+SOURCE_ARGS = (nu, t, mu_e, omega, eps, tan_delta, k, A1, A2, omega_th_sq, eta)
 assert {s1, s2, s3}.__len__() == 3 and all(set(map(str, e.free_symbols)) <= set(map(str, SOURCE_ARGS)) for e in (s1, s2, s3))
 EXPORTS = [
     ("exact_depth", h_exact, (nu, t, mu_e), "Manufactured depth h = H/√g, H = 1 + 0.3 sin(ν − t/2), (2.20)."),

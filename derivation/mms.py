@@ -3,7 +3,7 @@
 #
 # We choose smooth periodic exact fields H(ν, t) = √g h > 0 and ū₂(ν, t) > 0 and let SymPy
 # compute the residual (s₁, s₂) they leave in (4.2)–(4.3), built from the derivation's own flux
-# and source (`balance.flux_and_source`), never typed in. Adding (s₁, s₂) to the right-hand sides
+# and source (`conservation.flux_and_source`), never typed in. Adding (s₁, s₂) to the right-hand sides
 # of the q₁ and q₂ equations makes the exact fields a solution, so the solver's error against
 # them measures its order of accuracy.
 #
@@ -20,12 +20,12 @@ import math
 import mpmath
 import sympy as sp
 
-from derivation import balance as Bl
+from derivation.closure import eps, k, t_, tan_delta
+from derivation.conservation import PSI, Q1, Q2, flux_and_source
 from derivation.geometry import alpha, beta, metric_g, mu_e, nu, sqrt_g
 from derivation.gravity import A1, A2, A1_expr, A2_expr, b1_solver, b2_solver, mp_eval, omega, omega_th_sq
 
-t = Bl.t_
-eps, k, tan_delta = Bl.eps, Bl.k, Bl.tan_delta
+t = t_
 
 # %% [markdown]
 # ## The exact fields
@@ -62,13 +62,13 @@ def residual(without=None):
     k_model = on["pressure"] * k
     F1, F2, S_friction, S_curvature, S_pressure = (
         e.subs({omega: rate, k: k_model}, simultaneous=True)
-        for e in Bl.flux_and_source(Bl.Q1, Bl.Q2, metric_g, beta, Bl.PSI, 1))
+        for e in flux_and_source(Q1, Q2, metric_g, beta, PSI, 1))
     q1 = metric_g * h_exact  # (4.1a)
     q2 = sqrt_g * q1 * u_exact + eps * rate * q1**2  # (4.1b)
     psi = basal_pressure(u_exact, on)
-    S = (on["friction"] * S_friction + on["gravity"] * sqrt_g * b2_solver * Bl.Q1
+    S = (on["friction"] * S_friction + on["gravity"] * sqrt_g * b2_solver * Q1
          + on["curvature"] * (S_curvature + on["pressure"] * S_pressure))
-    state = {Bl.Q1: q1, Bl.Q2: q2, Bl.PSI: psi}
+    state = {Q1: q1, Q2: q2, PSI: psi}
     s1 = sp.diff(q1, t) + sp.diff(F1.subs(state), nu)  # (4.2)
     s2 = sp.diff(q2, t) + sp.diff(F2.subs(state), nu) - S.subs(state)  # (4.3)
     return s1, s2

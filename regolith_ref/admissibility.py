@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from regolith_ref._generated import balance
+from regolith_ref._generated import at_rest, conservation
 from regolith_ref.body import Body
 from regolith_ref.grid import build_grid, omega_th_sq_seen
 from regolith_ref.kt import holding_ratio
@@ -66,9 +66,9 @@ def admissibility(scene, q1, m, q1_tol, grid=None):
 def _profile_ratio(scene, grid, q1):
     """|D|/tan δ of (3.6) at each face from the two cells' depths (centred: O(Δν²))."""
     body = Body(scene.mu_e)
-    h = balance.depth_from_mass(q1, grid.g[0])
+    h = conservation.depth_from_mass(q1, grid.g[0])
     h_r = ahead(h)
-    drive = balance.yield_drive(0.5 * (h + h_r), (h_r - h) / grid.dnu, grid.nu_face, scene.mu_e, scene.omega,
+    drive = at_rest.yield_drive(0.5 * (h + h_r), (h_r - h) / grid.dnu, grid.nu_face, scene.mu_e, scene.omega,
                                 scene.epsilon, float(grid.k_active[0, 0]), float(scene.curvature),
                                 float(scene.pressure), body.A1, body.A2, omega_th_sq_seen(body, scene.omega))
     tan_delta = float(grid.tan_delta[0, 0])

@@ -12,14 +12,14 @@ steady state: its faces are closed, each cell feels its own face pressures, and 
 replaced source to round-off (exactly for φ = 0, where k = 1). Dry cells, and cells whose
 equilibrium faces would average above EXCESS_MAX q₁, keep the q₁ reconstruction.
 
-Cost: a thin cell at a moving front can hold a large excess, and Δt follows it — measured on
-figure 11(a)'s layer at N = 128 to t = 10: 65 160 steps against 249 for the plain scheme. The
+Cost: a thin cell at a moving front can hold a large excess, and Δt follows it, so on a moving
+layer the option takes far more steps than the plain scheme (a run's summary counts them). The
 option is for near-equilibrium studies (the lake at rest, figure 10), not for general runs.
 """
 
 import numpy as np
 
-from regolith_ref._generated import balance, kernels
+from regolith_ref._generated import at_rest, conservation, kernels
 from regolith_ref.stencils import ahead, behind, slopes
 
 # The largest face-mean excess (q₁⁺ + q₁⁻)/(2q₁) a balanced cell may have: the step answers to it,
@@ -29,8 +29,8 @@ EXCESS_MAX = 16.0
 
 def _equilibrium_masses(C_right, C_left, grid):
     """q₁ of the equipotential C W + P at each cell's right face (with C_right) and left face (C_left)."""
-    right = balance.mass_from_depth(balance.equipotential_depth_parts(C_right, grid.eq_W_face, grid.eq_P), grid.g_face)
-    left = balance.mass_from_depth(balance.equipotential_depth_parts(C_left, behind(grid.eq_W_face), grid.eq_P),
+    right = conservation.mass_from_depth(at_rest.equipotential_depth_parts(C_right, grid.eq_W_face, grid.eq_P), grid.g_face)
+    left = conservation.mass_from_depth(at_rest.equipotential_depth_parts(C_left, behind(grid.eq_W_face), grid.eq_P),
                                    behind(grid.g_face))
     return right, left
 
@@ -38,7 +38,7 @@ def _equilibrium_masses(C_right, C_left, grid):
 def face_masses(q1, grid, limiter, theta, q1_tol):
     """(q₁ at each cell's right face, at its left face, C, the cells reconstructed through C, the
     factor on their speed that keeps q₁ ≥ 0)."""
-    C = balance.equipotential_constant(balance.depth_from_mass(q1, grid.g), grid.eq_W, grid.eq_P)
+    C = at_rest.equipotential_constant(conservation.depth_from_mass(q1, grid.g), grid.eq_W, grid.eq_P)
     dC = slopes(C, limiter, theta)
     dC = np.where(_level(dC, C), 0.0, dC)
     plus, minus = _equilibrium_masses(C + 0.5 * dC, C - 0.5 * dC, grid)

@@ -12,7 +12,7 @@ import warnings
 import numpy as np
 
 from regolith_ref import mixture, settling
-from regolith_ref._generated import balance
+from regolith_ref._generated import conservation, variables
 from regolith_ref.admissibility import admissibility
 from regolith_ref.grid import grid_rows
 from regolith_ref.result import Result
@@ -183,9 +183,9 @@ class Controller:
         m = np.stack([s[2] for s in self.snapshots[b]])
         g, sqrt_g = grid.g[b], grid.sqrt_g[b]
         eps, omega = grid.epsilon[b, 0], grid.omega_coriolis[b, 0]
-        u = balance.velocity_from_momentum(q1, m, sqrt_g, state.q1_tol[b, 0])
-        h = balance.depth_from_mass(q1, g)
-        H = balance.vertical_extent(q1, sqrt_g)
+        u = variables.velocity_from_momentum(q1, m, sqrt_g, state.q1_tol[b, 0])
+        h = conservation.depth_from_mass(q1, g)
+        H = conservation.vertical_extent(q1, sqrt_g)
         ledger = self.ledgers[b]
         mass_final = float(q1[-1].sum() * grid.dnu)
         mass_initial = float(state.mass_initial[b])
@@ -219,7 +219,7 @@ class Controller:
             summary |= mixture.summary(q1[-1], q3[-1], float(state.small_initial[b]), float(state.big_initial[b]),
                                        ledger, grid.dnu)
         return Result(scene=scene, nu=grid.nu.copy(), t=t, h=h, u=u, H=H, q1=q1,
-                      q2=balance.q2_from_momentum(m, q1, eps, omega), summary=summary, shed=ledger.arrays(), phi=phi,
+                      q2=variables.q2_from_momentum(m, q1, eps, omega), summary=summary, shed=ledger.arrays(), phi=phi,
                       history=dict(zip(("history_t", "history_moving_fraction"), history)))
 
     def _history(self, b):

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from regolith_ref._generated import balance, geometry, kernels, statics
+from regolith_ref._generated import at_rest, geometry, kernels, statics
 from regolith_ref.body import Body
 
 
@@ -102,9 +102,9 @@ def build_grid(scenes):
     equilibrium = {}
     if scenes[0].variables == "equilibrium":
         equilibrium = dict(
-            eq_W=rows(lambda b, s: balance.equipotential_homogeneous(nu, b.mu_e, s.omega, b.A1, b.A2)),
-            eq_W_face=rows(lambda b, s: balance.equipotential_homogeneous(nu_face, b.mu_e, s.omega, b.A1, b.A2)),
-            eq_P=column(lambda b, s: balance.equipotential_particular(b.mu_e, s.omega, s.epsilon, b.A2_minus_A1,
+            eq_W=rows(lambda b, s: at_rest.equipotential_homogeneous(nu, b.mu_e, s.omega, b.A1, b.A2)),
+            eq_W_face=rows(lambda b, s: at_rest.equipotential_homogeneous(nu_face, b.mu_e, s.omega, b.A1, b.A2)),
+            eq_P=column(lambda b, s: at_rest.equipotential_particular(b.mu_e, s.omega, s.epsilon, b.A2_minus_A1,
                                                                       b.omega_th_sq)))
     sqrt_g, sqrt_g_face = (rows(lambda b, s: geometry.sqrt_g(x, b.mu_e)) for x in (nu, nu_face))
     b1, b1_face = (rows(lambda b, s: b.b1(x, s.omega)) for x in (nu, nu_face))

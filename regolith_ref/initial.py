@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from regolith_ref._generated import balance
+from regolith_ref._generated import conservation, kernels
 
 
 def vertical_extent(scene, nu):
@@ -19,10 +19,10 @@ def vertical_extent(scene, nu):
 def initial_state(scene, grid, b, state=None):
     """(q₁, m) on row b of the grid, from ``[initial]`` or from a given (h, ū₂)."""
     if state is None:
-        q1 = balance.mass_from_vertical_extent(vertical_extent(scene, grid.nu), grid.sqrt_g[b])
+        q1 = conservation.mass_from_vertical_extent(vertical_extent(scene, grid.nu), grid.sqrt_g[b])
         return q1, np.zeros_like(q1)
     h, u = (np.broadcast_to(np.asarray(x, float), grid.nu.shape) for x in state)
     if not (np.all(np.isfinite(h)) and np.all(np.isfinite(u)) and np.all(h >= 0)):
         raise ValueError("initial_state: h must be finite and >= 0, u finite, both of shape (cells,)")
-    q1 = balance.mass_from_depth(h, grid.g[b])
-    return q1, balance.momentum_from_velocity(q1, u, grid.sqrt_g[b])
+    q1 = conservation.mass_from_depth(h, grid.g[b])
+    return q1, kernels.momentum_from_velocity(q1, u, grid.sqrt_g[b])

@@ -12,7 +12,7 @@ speeds). The flux depends on ν through g, b₁: it is evaluated with the face g
 coefficients the grid holds (``kernels.face_state`` and ``kernels.cell_terms`` are straight-line
 generated programs, derivation/program.py).
 
-The state is carried as (q₁, m) with m = q₂ − εωq₁² (derivation/balance.py): dm/dt follows from
+The state is carried as (q₁, m) with m = q₂ − εωq₁² (derivation/variables.py): dm/dt follows from
 dq₁/dt and dq₂/dt by the chain rule, and rest is m = 0 exactly. Whether a resting cell (m = 0)
 stays at rest is decided face by face by the yield criterion (3.6): a face beside it that friction
 holds (``holding_faces``: the force on the control volume between the two centres, pressure
@@ -35,7 +35,7 @@ from typing import NamedTuple
 import numpy as np
 
 from regolith_ref import balanced, mixture
-from regolith_ref._generated import balance, kernels
+from regolith_ref._generated import kernels
 from regolith_ref.stencils import ahead, behind, central_flux, faces, slopes
 
 
@@ -83,7 +83,7 @@ def _reconstruct(q1, m, u, grid, numerics, q1_tol):
         # front where a limited m over a near-empty face q₁ is not bounded.
         q1_f, u_f = faces(np.stack((q1, u)), limiter, theta)
         q1_f = np.maximum(q1_f, 0.0)
-        return q1_f, balance.momentum_from_velocity(q1_f, u_f, grid.sqrt_g_face), None
+        return q1_f, kernels.momentum_from_velocity(q1_f, u_f, grid.sqrt_g_face), None
     q1_f, m_f = faces(np.stack((q1, m)), limiter, theta)
     if limiter == "none":  # a limited face of q₁ ≥ 0 is ≥ 0: its slope is at most 2 × the drop to a neighbour
         q1_f = np.maximum(q1_f, 0.0)
@@ -98,7 +98,7 @@ def _face_drive(q1, psi, S, friction, k, grid, dry):
     edge of the static band, held in its own cell, would be opened by the film just beyond it and
     leak into it without end)."""
     q1, S, friction = (np.where(dry, 0.0, x) for x in (q1, S, friction))
-    p = balance.flux_pressure_m(q1, grid.g, psi, grid.epsilon, k)
+    p = kernels.flux_pressure_m(q1, grid.g, psi, grid.epsilon, k)
     return (p - ahead(p)) / grid.dnu + 0.5 * (S + ahead(S)), 0.5 * (friction + ahead(friction))
 
 

@@ -14,7 +14,7 @@ big grains both non-negative) by construction:
   species is reconstructed like the bulk (the premise of KT's positivity argument, §3 there).
 - The local speed must bound each species' own speed where that species is present. The
   small grains move at η + (1 − η)Φ̄ ≤ 1 times the bulk speed v = F₁/q₁, the big ones at
-  1 + (1 − η)Φ̄ (derivation/balance.py, which also shows that this bounds the third
+  1 + (1 − η)Φ̄ (derivation/mixture.py, which also shows that this bounds the third
   eigenvalue): where both are present the local speed is max(a, |v|(1 + (1 − η)Φ̄)), a the
   bulk's bound. A species alone moves with the bulk, which a already covers (as the bulk's own
   positivity assumes, a ≥ |v|), so with Φ̄ = 0 or 1 the speed is a, bit for bit.
@@ -25,7 +25,7 @@ so a static deposit keeps its grading exactly.
 
 import numpy as np
 
-from regolith_ref._generated import balance
+from regolith_ref._generated import kernels
 
 # Mono-disperse rows of a mixed batch: no small grains, and an η that makes no difference there.
 _MONO_ETA = 1.0
@@ -81,8 +81,8 @@ def face_fluxes(phi_f, q1_f, f1, v_f, eta):
     grains' speed |v|(1 + (1 − η)Φ̄) (v = F₁/q₁ the bulk's) where both species are present, 0
     where one is alone (it then moves with the bulk, whose speed the bulk's bound covers)."""
     both = (phi_f > 0.0) & (phi_f < 1.0)
-    return (q1_f * phi_f, balance.small_flux(phi_f, f1, eta),
-            np.where(both, np.abs(v_f) * balance.big_speed_factor(phi_f, eta), 0.0))
+    return (q1_f * phi_f, kernels.small_flux(phi_f, f1, eta),
+            np.where(both, np.abs(v_f) * kernels.big_speed_factor(phi_f, eta), 0.0))
 
 
 def summary(q1, q3, small_initial, big_initial, ledger, dnu):

@@ -153,7 +153,7 @@ def main(argv=None):
     out += ["", f"## Figure 10 with φ > δ: the static balance with the earth-pressure factor (N = "
             f"{128 if args.quick else 512}, δ = 0.1°)", "",
             "For φ ≠ δ the rest state is not (4.4) but the static balance (2.39) with its factor k "
-            "(derivation/balance.py: h = W_k(C + ∫F_k), k = 1 being (4.4); `equipotential(scene, k=…)`); a "
+            "(derivation/at_rest.py: h = W_k(C + ∫F_k), k = 1 being (4.4); `equipotential(scene, k=…)`); a "
             "layer at rest has ∂ū₂/∂ν = 0 and so k = k_act in the solver.", "",
             "| φ (°) | ω | k_act | k_pass | moving fraction at t_end | L1 to (4.4) | L1 to k_act | L1 to k_pass "
             "| nearest |", "|---|---|---|---|---|---|---|---|---|"]

@@ -97,7 +97,7 @@ def main():
         "# Binary mixtures: size segregation on the rotating body (§5, figures 19–20)",
         "",
         "q₃ = ghΦ̄ is carried beside (q₁, m) with the flux (5.6) in the solver's variables",
-        "(`derivation/balance.py`: F₃ = F₁Φ̄(1 − (1 − η)(1 − Φ̄)), the big grains moving at",
+        "(`derivation/mixture.py`: F₃ = F₁Φ̄(1 − (1 − η)(1 − Φ̄)), the big grains moving at",
         "1 + (1 − η)Φ̄ times the bulk speed, the small at η + (1 − η)Φ̄). The scheme",
         "(`regolith_ref/mixture.py`) reconstructs Φ̄ within [0, 1], raises the KT local speed to",
         "the big grains' speed where both species are present, and applies the resting-face rules to",

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from regolith_ref import Body, Scene, solve
-from regolith_ref._generated import balance, geometry, statics
+from regolith_ref._generated import at_rest, conservation, geometry, statics
 from regolith_ref.admissibility import admissibility
 from regolith_ref.equipotential import coulomb_limit
 from regolith_ref.grid import cell_centres
@@ -41,11 +41,11 @@ def limit_heap(scene, steepness=1.0):
 
 
 def state(scene, h):
-    return balance.mass_from_depth(h, geometry.metric_g(cell_centres(scene.cells), scene.mu_e))
+    return conservation.mass_from_depth(h, geometry.metric_g(cell_centres(scene.cells), scene.mu_e))
 
 
 def test_the_coulomb_limit_deposit_is_at_the_limit_to_second_order():
-    """D = ±tan δ on W_k(C + ∫F_lim) (derivation/balance.py): its largest discrete and profile
+    """D = ±tan δ on W_k(C + ∫F_lim) (derivation/at_rest.py): its largest discrete and profile
     ratios tend to 1 at second order (measured 1 + 1.5e-3, 4.1e-4, 1.1e-4, 2.7e-5 for the faces)."""
     excess = []
     for cells in (256, 512, 1024, 2048):
@@ -89,7 +89,7 @@ def test_a_mound_at_omega_th_slumps_its_crest_to_an_admissible_heap(cells):
     s = r.summary
     assert s["stopped"] and s["admissible"] and 2.3 < s["H_max"] < 2.6, s
     h = r.h[-1]
-    j = int(np.argmax(h / balance.static_homogeneous(r.nu, scene.mu_e, scene.omega, K_ACT, BODY.A1, BODY.A2)))
+    j = int(np.argmax(h / at_rest.static_homogeneous(r.nu, scene.mu_e, scene.omega, K_ACT, BODY.A1, BODY.A2)))
     tent = coulomb_limit(scene, float(r.nu[j]), float(h[j]), k=K_ACT)
     # Cell averages against the tent's point values: within a quarter of the limit's drop over
     # one cell (the largest miss, beside the crest's kink, is a fifth: 0.0065 at N = 1024).

@@ -15,7 +15,7 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 from regolith_ref import Body, Scene
-from regolith_ref._generated import balance
+from regolith_ref._generated import conservation
 from verification import paper_claims as claims
 
 PI = math.pi
@@ -36,7 +36,7 @@ def fake(name, snapshots, times=None, summary=None, **initial):
         s = s.replace(initial=type(s.initial)(**{**s.initial.__dict__, **initial}))
     H = np.array(snapshots, float)
     sqrt_g = Body(s.mu_e).sqrt_g(NU)
-    q1 = np.array([balance.mass_from_vertical_extent(h, sqrt_g) for h in H])
+    q1 = np.array([conservation.mass_from_vertical_extent(h, sqrt_g) for h in H])
     t = np.arange(len(H), dtype=float) if times is None else np.asarray(times, float)
     return SimpleNamespace(scene=s, nu=NU, t=t, H=H, q1=q1,
                            summary={"mass_initial": 1.0, "mass_shed": 0.0, "mass_shed_prograde": 0.0,

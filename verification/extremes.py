@@ -217,8 +217,7 @@ ROWS = (
     Row("dune A = 30, w = 0.02, ε = 0.1", row_scene(initial=_DUNE, epsilon=0.1, t_end=5.0)),
     Row("dune A = 1000, w = 0.05, no base", row_scene(initial=Initial(kind="dune", amplitude=1000.0, width=0.05,
                                                                       base=0.0), t_end=2.0)),
-    # The coarsest grid a scene accepts (scene.MIN_CELLS): at N = 16 a near-empty wet/dry front
-    # cell got ū ≈ 40 and Δt fell to 1/280 of the CFL step (239 steps redone); N = 16 is refused.
+    # The coarsest grid a scene accepts (scene.MIN_CELLS, which says why coarser ones are refused).
     Row("N = 32", row_scene(cells=32)),
     Row("N = 16384, t = 1", row_scene(cells=16384, t_end=1.0), ci=row_scene(cells=4096, t_end=0.5)),
     Row("t = 2000, δ = φ = 0.1° (figure 10), N = 128",

@@ -9,7 +9,7 @@ import math
 import numpy as np
 
 from regolith_ref import Body, solve
-from regolith_ref._generated import balance, statics
+from regolith_ref._generated import closure, statics
 from verification._generated import mms
 
 TERMS = ("coriolis", "curvature", "pressure", "friction", "gravity")
@@ -38,7 +38,7 @@ def _require_positive_basal_pressure(scene):
     g = body.sqrt_g(nu) ** 2
     alpha = body.alpha if scene.curvature else 0.0
     omega = scene.omega if scene.coriolis else 0.0
-    psi = balance.basal_pressure(mms.exact_velocity(nu, t), g, alpha, body.b1(nu, scene.omega), omega)
+    psi = closure.basal_pressure(mms.exact_velocity(nu, t), g, alpha, body.b1(nu, scene.omega), omega)
     if np.max(psi) >= 0.0:
         raise ValueError(f"the manufactured fields shed at this scene (max psi = {np.max(psi):.3g})")
 

@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-from regolith_ref._generated import balance
+from regolith_ref._generated import conservation
 from regolith_ref.body import Body
 from regolith_ref.deposits import arc_distance, arc_mass, dunes, nearest
 from regolith_ref.initial import vertical_extent
@@ -94,7 +94,7 @@ def initial_H(result):
 
 
 def initial_q1(result):
-    return balance.mass_from_vertical_extent(initial_H(result), Body(result.scene.mu_e).sqrt_g(result.nu))
+    return conservation.mass_from_vertical_extent(initial_H(result), Body(result.scene.mu_e).sqrt_g(result.nu))
 
 
 def displaced_fraction(result):

@@ -12,7 +12,7 @@ def metric_g(nu, mu_e):
 
     Operations: 5.
     """
-    return numpy.sin(nu)**2 + numpy.sinh(mu_e)**2
+    return numpy.sin(nu) ** 2 + numpy.sinh(mu_e) ** 2
 
 
 def sqrt_g(nu, mu_e):
@@ -20,7 +20,7 @@ def sqrt_g(nu, mu_e):
 
     Operations: 7.
     """
-    return numpy.sqrt(numpy.sin(nu)**2 + numpy.sinh(mu_e)**2)
+    return numpy.sqrt(numpy.sin(nu) ** 2 + numpy.sinh(mu_e) ** 2)
 
 
 def alpha(mu_e):
@@ -28,7 +28,7 @@ def alpha(mu_e):
 
     Operations: 3.
     """
-    return numpy.sinh(mu_e)*numpy.cosh(mu_e)
+    return numpy.sinh(mu_e) * numpy.cosh(mu_e)
 
 
 def beta(nu):
@@ -36,4 +36,4 @@ def beta(nu):
 
     Operations: 3.
     """
-    return numpy.sin(nu)*numpy.cos(nu)
+    return numpy.sin(nu) * numpy.cos(nu)

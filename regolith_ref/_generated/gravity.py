@@ -13,7 +13,7 @@ def equal_area_rate_factor(mu_e):
 
     Operations: 3.
     """
-    return numpy.tanh(mu_e)**(1/4)
+    return numpy.tanh(mu_e) ** (1 / 4)
 
 
 def eccentricity(mu_e):
@@ -21,7 +21,7 @@ def eccentricity(mu_e):
 
     Operations: 2.
     """
-    return numpy.cosh(mu_e)**(-1.0)
+    return 1 / numpy.cosh(mu_e)
 
 
 def axes_ratio(mu_e):
@@ -38,7 +38,7 @@ def shape_A1(mu_e):
     Operations: 6.
     """
     _x0 = numpy.tanh(mu_e)
-    return (2/3)*_x0*special.elliprd(0, _x0**2, 1)
+    return 2 / 3 * _x0 * special.elliprd(0, _x0 ** 2, 1)
 
 
 def shape_A2(mu_e):
@@ -47,7 +47,7 @@ def shape_A2(mu_e):
     Operations: 6.
     """
     _x0 = numpy.tanh(mu_e)
-    return (2/3)*_x0*special.elliprd(0, 1, _x0**2)
+    return 2 / 3 * _x0 * special.elliprd(0, 1, _x0 ** 2)
 
 
 def shape_A2_minus_A1_near_circle(mu_e):
@@ -55,8 +55,8 @@ def shape_A2_minus_A1_near_circle(mu_e):
 
     Operations: 12.
     """
-    _x0 = (1/((numpy.cosh(mu_e))*(numpy.cosh(mu_e))))
-    return (3/8)*numpy.pi*_x0*numpy.tanh(mu_e)*special.hyp2f1(3/2, 5/2, 3, _x0)
+    _x0 = 1 / (numpy.cosh(mu_e) * numpy.cosh(mu_e))
+    return 3 / 8 * numpy.pi * _x0 * numpy.tanh(mu_e) * special.hyp2f1(3 / 2, 5 / 2, 3, _x0)
 
 
 def shape_A2_minus_A1_near_flat(mu_e):
@@ -65,9 +65,9 @@ def shape_A2_minus_A1_near_flat(mu_e):
     Operations: 9.
     """
     _x0 = numpy.tanh(mu_e)
-    _x1 = _x0**2
-    _x2 = (2/3)*_x0
-    return _x2*special.elliprd(0, 1, _x1) - _x2*special.elliprd(0, _x1, 1)
+    _x1 = _x0 ** 2
+    _x2 = 2 / 3 * _x0
+    return _x2 * special.elliprd(0, 1, _x1) - _x2 * special.elliprd(0, _x1, 1)
 
 
 def omega_th_sq_near_circle(mu_e):
@@ -75,7 +75,7 @@ def omega_th_sq_near_circle(mu_e):
 
     Operations: 10.
     """
-    return (1/8)*numpy.pi*numpy.tanh(mu_e)*special.hyp2f1(3/2, 3/2, 3, (1/((numpy.cosh(mu_e))*(numpy.cosh(mu_e)))))
+    return 1 / 8 * numpy.pi * numpy.tanh(mu_e) * special.hyp2f1(3 / 2, 3 / 2, 3, 1 / (numpy.cosh(mu_e) * numpy.cosh(mu_e)))
 
 
 def omega_th_sq_near_flat(mu_e):
@@ -85,9 +85,9 @@ def omega_th_sq_near_flat(mu_e):
     """
     _x0 = numpy.tanh(mu_e)
     _x1 = numpy.cosh(mu_e)
-    _x2 = _x0**2
+    _x2 = _x0 ** 2
     _x3 = special.ellipkm1(_x2)
-    return 2*_x0*((_x1)*(_x1)*(_x1)*(_x1))*(_x2*_x3 + _x3 - 2*special.ellipe((1/((_x1)*(_x1)))))
+    return 2 * _x0 * (_x1 * _x1 * _x1 * _x1) * (_x2 * _x3 + _x3 - 2 * special.ellipe(1 / (_x1 * _x1)))
 
 
 def gravity_b1(nu, mu_e, omega, A1, A2):
@@ -96,8 +96,8 @@ def gravity_b1(nu, mu_e, omega, A1, A2):
     Operations: 18.
     """
     _x0 = numpy.sinh(mu_e)
-    _x1 = numpy.sin(nu)**2
-    return _x0*(-A1*numpy.cos(nu)**2 - A2*_x1 + omega**2)*numpy.cosh(mu_e)/numpy.sqrt(_x0**2 + _x1)
+    _x1 = numpy.sin(nu) ** 2
+    return _x0 * (-A1 * numpy.cos(nu) ** 2 - A2 * _x1 + omega ** 2) * numpy.cosh(mu_e) / numpy.sqrt(_x0 ** 2 + _x1)
 
 
 def gravity_b2(nu, mu_e, omega, omega_th_sq):
@@ -106,4 +106,4 @@ def gravity_b2(nu, mu_e, omega, omega_th_sq):
     Operations: 13.
     """
     _x0 = numpy.sin(nu)
-    return _x0*(-omega**2 + omega_th_sq)*numpy.cos(nu)/numpy.sqrt(_x0**2 + numpy.sinh(mu_e)**2)
+    return _x0 * (-omega ** 2 + omega_th_sq) * numpy.cos(nu) / numpy.sqrt(_x0 ** 2 + numpy.sinh(mu_e) ** 2)

@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["momentum_tendency", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms"]
+__all__ = ["momentum_tendency", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "flux_pressure_m", "momentum_from_velocity", "small_flux", "big_speed_factor"]
 
 
 def momentum_tendency(L1, L2, q1, epsilon, omega):
@@ -12,8 +12,8 @@ def momentum_tendency(L1, L2, q1, epsilon, omega):
 
     Operations: 5.
     """
-    c = 2*epsilon*omega
-    R = L2 - L1*c*q1
+    c = 2 * epsilon * omega
+    R = L2 - L1 * c * q1
     del c
     return R
 
@@ -23,8 +23,8 @@ def face_coefficients(sqrt_g, b1, alpha, epsilon):
 
     Operations: 8.
     """
-    _x0 = (1/((sqrt_g)*(sqrt_g)))
-    return (_x0, alpha/((sqrt_g)*(sqrt_g)*(sqrt_g)*(sqrt_g)), b1*sqrt_g, -1/2*_x0*epsilon)
+    _x0 = 1 / (sqrt_g * sqrt_g)
+    return (_x0, alpha / (sqrt_g * sqrt_g * sqrt_g * sqrt_g), b1 * sqrt_g, -1 / 2 * _x0 * epsilon)
 
 
 def cell_coefficients(sqrt_g, b1, b2, beta_, alpha, epsilon, c_curv, c_pres):
@@ -32,9 +32,9 @@ def cell_coefficients(sqrt_g, b1, b2, beta_, alpha, epsilon, c_curv, c_pres):
 
     Operations: 12.
     """
-    _x0 = (1/((sqrt_g)*(sqrt_g)*(sqrt_g)*(sqrt_g)))
-    _x1 = _x0*beta_*c_curv
-    return (sqrt_g**(-1.0), _x0*alpha, b1*sqrt_g, b2*sqrt_g, _x1, -1/2*_x1*c_pres*epsilon)
+    _x0 = 1 / (sqrt_g * sqrt_g * sqrt_g * sqrt_g)
+    _x1 = _x0 * beta_ * c_curv
+    return (1 / sqrt_g, _x0 * alpha, b1 * sqrt_g, b2 * sqrt_g, _x1, -1 / 2 * _x1 * c_pres * epsilon)
 
 
 def cell_velocity(q1, m, inv_sqrt_g, q1_tol):
@@ -42,22 +42,22 @@ def cell_velocity(q1, m, inv_sqrt_g, q1_tol):
 
     Operations: 12.
     """
-    tol2 = q1_tol**2
-    tol4 = tol2**2
+    tol2 = q1_tol ** 2
+    tol4 = tol2 ** 2
     del tol2
-    q1sq = q1**2
-    q1p4 = q1sq**2
+    q1sq = q1 ** 2
+    q1p4 = q1sq ** 2
     del q1sq
     D = q1p4 + numpy.maximum(q1p4, tol4)
     del q1p4, tol4
-    r2 = 2/D
+    r2 = 2 / D
     del D
     r = numpy.sqrt(r2)
     del r2
-    mq = m*q1
-    v = mq*r
+    mq = m * q1
+    v = mq * r
     del mq, r
-    u = inv_sqrt_g*v
+    u = inv_sqrt_g * v
     return (u, v)
 
 
@@ -66,46 +66,46 @@ def face_state(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol
 
     Operations: 46.
     """
-    tol2 = q1_tol**2
-    tol4 = tol2**2
+    tol2 = q1_tol ** 2
+    tol4 = tol2 ** 2
     del tol2
-    q1sq = q1**2
-    q1p4 = q1sq**2
+    q1sq = q1 ** 2
+    q1p4 = q1sq ** 2
     D = q1p4 + numpy.maximum(q1p4, tol4)
     del q1p4, tol4
-    r2 = 2/D
+    r2 = 2 / D
     del D
     r = numpy.sqrt(r2)
     del r2
-    mq = m*q1
-    v = mq*r
+    mq = m * q1
+    v = mq * r
     del mq, r
-    m_f = q1*v
-    f1 = inv_g*m_f
-    two_omega = 2*omega
-    Av = alpha_g2*v
-    psi = sqrt_g_b1 + v*(Av + two_omega)
+    m_f = q1 * v
+    f1 = inv_g * m_f
+    two_omega = 2 * omega
+    Av = alpha_g2 * v
+    psi = sqrt_g_b1 + v * (Av + two_omega)
     del Av, two_omega
-    kpsi = k*psi
+    kpsi = k * psi
     del psi
-    p = c_p*kpsi*q1sq
-    eo = epsilon*omega
-    eoq = eo*q1sq
+    p = c_p * kpsi * q1sq
+    eo = epsilon * omega
+    eoq = eo * q1sq
     del eo, q1sq
-    f2 = inv_g*v*(eoq + m_f) + p
+    f2 = inv_g * v * (eoq + m_f) + p
     del eoq
     k1 = k + 1
-    kw = (1/2)*k1*omega
+    kw = 1 / 2 * k1 * omega
     del k1
-    kA = (1/2)*alpha_g2*k
-    X = kA*v + kw
+    kA = 1 / 2 * alpha_g2 * k
+    X = kA * v + kw
     del kA, kw
-    e = epsilon*q1
-    Y = X*e
+    e = epsilon * q1
+    Y = X * e
     T = abs(Y - v)
-    Z = e*(kpsi - X*Y)
+    Z = e * (kpsi - X * Y)
     del X, Y, e, kpsi
-    a = inv_g*(T + numpy.sqrt(abs(Z)))
+    a = inv_g * (T + numpy.sqrt(abs(Z)))
     del T, Z
     return (v, m_f, f1, f2, p, a)
 
@@ -115,20 +115,52 @@ def cell_terms(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsil
 
     Operations: 23.
     """
-    q1sq = q1**2
-    two_omega = 2*omega
-    Av = alpha_g2*v
-    psi = sqrt_g_b1 + v*(Av + two_omega)
+    q1sq = q1 ** 2
+    two_omega = 2 * omega
+    Av = alpha_g2 * v
+    psi = sqrt_g_b1 + v * (Av + two_omega)
     del Av, two_omega
-    two_eo = 2*epsilon*omega
-    curv = c_beta*v*(m + q1sq*two_eo)
+    two_eo = 2 * epsilon * omega
+    curv = c_beta * v * (m + q1sq * two_eo)
     del two_eo
-    kb = c_beta_p*(k + 1)
-    pres = kb*psi*q1sq
+    kb = c_beta_p * (k + 1)
+    pres = kb * psi * q1sq
     del kb, q1sq
-    S = curv + pres + q1*sqrt_g_b2
+    S = curv + pres + q1 * sqrt_g_b2
     del curv, pres
     ntan = -tan_delta
-    friction = ntan*q1*numpy.minimum(0, psi)
+    friction = ntan * q1 * numpy.minimum(0, psi)
     del ntan
     return (psi, S, friction)
+
+
+def flux_pressure_m(q1, g, psi, epsilon, k):
+    """Pressure part of the momentum flux of (4.3), −εkψq₁²/(2g): the centre pressures of the yield test.
+
+    Operations: 7.
+    """
+    return -1 / 2 * epsilon * k * psi * q1 ** 2 / g
+
+
+def momentum_from_velocity(q1, u, sqrt_g):
+    """m = √g q₁ ū₂ = g^{3/2} h ū₂, (4.1): a face's m from its ū₂.
+
+    Operations: 2.
+    """
+    return q1 * sqrt_g * u
+
+
+def small_flux(Phi, F1, eta):
+    """Small-grain flux (5.6) from the face's mass flux F₁ = m/g and Φ̄: F₁Φ̄(1 − (1 − η)(1 − Φ̄)).
+
+    Operations: 6.
+    """
+    return F1 * Phi * (-(1 - Phi) * (1 - eta) + 1)
+
+
+def big_speed_factor(Phi, eta):
+    """Mean speed of the big grains over the bulk's, 1 + (1 − η)Φ̄ (inverse grading (5.5)): bounds every speed of §5.
+
+    Operations: 3.
+    """
+    return Phi * (1 - eta) + 1

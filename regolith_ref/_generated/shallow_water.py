@@ -12,7 +12,7 @@ def flux(h, u, g):
 
     Operations: 7.
     """
-    return (h*u, (1/2)*g*h**2 + h*u**2)
+    return (h * u, 1 / 2 * g * h ** 2 + h * u ** 2)
 
 
 def discharge(h, u):
@@ -20,7 +20,7 @@ def discharge(h, u):
 
     Operations: 1.
     """
-    return h*u
+    return h * u
 
 
 def velocity(h, m, h_tol):
@@ -28,8 +28,8 @@ def velocity(h, m, h_tol):
 
     Operations: 11.
     """
-    _x0 = ((h)*(h)*(h)*(h))
-    return numpy.sqrt(2)*h*m/numpy.sqrt(_x0 + numpy.maximum(_x0, ((h_tol)*(h_tol)*(h_tol)*(h_tol))))
+    _x0 = h * h * h * h
+    return numpy.sqrt(2) * h * m / numpy.sqrt(_x0 + numpy.maximum(_x0, h_tol * h_tol * h_tol * h_tol))
 
 
 def wave_speeds(h, u, g):
@@ -37,7 +37,7 @@ def wave_speeds(h, u, g):
 
     Operations: 7.
     """
-    _x0 = numpy.sqrt(g)*numpy.sqrt(h)
+    _x0 = numpy.sqrt(g) * numpy.sqrt(h)
     return (-_x0 + u, _x0 + u)
 
 
@@ -46,7 +46,7 @@ def rarefaction_depth(xi, h_l, g):
 
     Operations: 10.
     """
-    return (1/9)*(2*numpy.sqrt(g)*numpy.sqrt(h_l) - xi)**2/g
+    return 1 / 9 * (2 * numpy.sqrt(g) * numpy.sqrt(h_l) - xi) ** 2 / g
 
 
 def rarefaction_velocity(xi, h_l, g):
@@ -54,7 +54,7 @@ def rarefaction_velocity(xi, h_l, g):
 
     Operations: 10.
     """
-    return (2/3)*numpy.sqrt(g)*numpy.sqrt(h_l) + (2/3)*xi
+    return 2 / 3 * numpy.sqrt(g) * numpy.sqrt(h_l) + 2 / 3 * xi
 
 
 def dry_front_speed(h_l, g):
@@ -62,7 +62,7 @@ def dry_front_speed(h_l, g):
 
     Operations: 6.
     """
-    return 2*numpy.sqrt(g)*numpy.sqrt(h_l)
+    return 2 * numpy.sqrt(g) * numpy.sqrt(h_l)
 
 
 def shock_velocity(h_m, h_r, g):
@@ -70,7 +70,7 @@ def shock_velocity(h_m, h_r, g):
 
     Operations: 18.
     """
-    return (1/2)*numpy.sqrt(2)*numpy.sqrt(g)*(h_m - h_r)*numpy.sqrt(h_m + h_r)/(numpy.sqrt(h_m)*numpy.sqrt(h_r))
+    return 1 / 2 * numpy.sqrt(2) * numpy.sqrt(g) * (h_m - h_r) * numpy.sqrt(h_m + h_r) / (numpy.sqrt(h_m) * numpy.sqrt(h_r))
 
 
 def shock_speed(h_m, h_r, g):
@@ -78,7 +78,7 @@ def shock_speed(h_m, h_r, g):
 
     Operations: 16.
     """
-    return (1/2)*numpy.sqrt(2)*numpy.sqrt(g)*numpy.sqrt(h_m)*numpy.sqrt(h_m + h_r)/numpy.sqrt(h_r)
+    return 1 / 2 * numpy.sqrt(2) * numpy.sqrt(g) * numpy.sqrt(h_m) * numpy.sqrt(h_m + h_r) / numpy.sqrt(h_r)
 
 
 def stoker_residual(h_m, h_l, h_r, g):
@@ -88,4 +88,4 @@ def stoker_residual(h_m, h_l, h_r, g):
     """
     _x0 = numpy.sqrt(g)
     _x1 = numpy.sqrt(h_m)
-    return -2*_x0*_x1 + 2*_x0*numpy.sqrt(h_l) - 1/2*numpy.sqrt(2)*_x0*(h_m - h_r)*numpy.sqrt(h_m + h_r)/(_x1*numpy.sqrt(h_r))
+    return -2 * _x0 * _x1 + 2 * _x0 * numpy.sqrt(h_l) - 1 / 2 * numpy.sqrt(2) * _x0 * (h_m - h_r) * numpy.sqrt(h_m + h_r) / (_x1 * numpy.sqrt(h_r))

@@ -12,8 +12,8 @@ def critical_angle_coefficients(mu_e, tan_delta, sign, A1, A2_minus_A1, omega_th
 
     Operations: 10.
     """
-    _x0 = (1/2)*A2_minus_A1
-    return (-A1 - _x0 + omega_th_sq, A2_minus_A1*sign*tan_delta*numpy.sinh(mu_e)*numpy.cosh(mu_e), -_x0)
+    _x0 = 1 / 2 * A2_minus_A1
+    return (-A1 - _x0 + omega_th_sq, A2_minus_A1 * sign * tan_delta * numpy.sinh(mu_e) * numpy.cosh(mu_e), -_x0)
 
 
 def basal_pressure_factor(u, nu, mu_e, omega, b1):
@@ -22,8 +22,8 @@ def basal_pressure_factor(u, nu, mu_e, omega, b1):
     Operations: 17.
     """
     _x0 = numpy.sinh(mu_e)
-    _x1 = _x0**2 + numpy.sin(nu)**2
-    return _x0*u**2*numpy.cosh(mu_e)/_x1 + numpy.sqrt(_x1)*(b1 + 2*omega*u)
+    _x1 = _x0 ** 2 + numpy.sin(nu) ** 2
+    return _x0 * u ** 2 * numpy.cosh(mu_e) / _x1 + numpy.sqrt(_x1) * (b1 + 2 * omega * u)
 
 
 def lift_off_far(nu, mu_e, omega, b1):
@@ -33,9 +33,9 @@ def lift_off_far(nu, mu_e, omega, b1):
     """
     _x0 = numpy.sinh(mu_e)
     _x1 = numpy.cosh(mu_e)
-    _x2 = _x0**2 + numpy.sin(nu)**2
-    _x3 = _x2**(3/2)
-    return (-_x3*omega - numpy.sqrt(-_x0*_x1*_x3*b1 + ((_x2)*(_x2)*(_x2))*omega**2)*numpy.where(omega < 0, -1.0, 1.0))/(_x0*_x1)
+    _x2 = _x0 ** 2 + numpy.sin(nu) ** 2
+    _x3 = _x2 ** (3 / 2)
+    return (-_x3 * omega - numpy.sqrt(-_x0 * _x1 * _x3 * b1 + _x2 * _x2 * _x2 * omega ** 2) * numpy.where(omega < 0, -1.0, 1.0)) / (_x0 * _x1)
 
 
 def lift_off_near(nu, mu_e, omega, b1):
@@ -44,10 +44,10 @@ def lift_off_near(nu, mu_e, omega, b1):
     Operations: 23.
     """
     _x0 = numpy.sinh(mu_e)
-    _x1 = _x0**2 + numpy.sin(nu)**2
-    _x2 = _x1**(3/2)
-    _x3 = _x2*b1
-    return _x3/(-_x2*omega - numpy.sqrt(-_x0*_x3*numpy.cosh(mu_e) + ((_x1)*(_x1)*(_x1))*omega**2)*numpy.where(omega < 0, -1.0, 1.0))
+    _x1 = _x0 ** 2 + numpy.sin(nu) ** 2
+    _x2 = _x1 ** (3 / 2)
+    _x3 = _x2 * b1
+    return _x3 / (-_x2 * omega - numpy.sqrt(-_x0 * _x3 * numpy.cosh(mu_e) + _x1 * _x1 * _x1 * omega ** 2) * numpy.where(omega < 0, -1.0, 1.0))
 
 
 def earth_pressure_active(phi, delta):
@@ -55,8 +55,8 @@ def earth_pressure_active(phi, delta):
 
     Operations: 16.
     """
-    _x0 = (1/((numpy.cos(delta))*(numpy.cos(delta))))
-    return 2*_x0/(numpy.sqrt(-_x0*numpy.sin(delta - phi)*numpy.sin(delta + phi)) + 1) - 1
+    _x0 = 1 / (numpy.cos(delta) * numpy.cos(delta))
+    return 2 * _x0 / (numpy.sqrt(-_x0 * numpy.sin(delta - phi) * numpy.sin(delta + phi)) + 1) - 1
 
 
 def earth_pressure_passive(phi, delta):
@@ -64,7 +64,7 @@ def earth_pressure_passive(phi, delta):
 
     Operations: 17.
     """
-    return 2*(numpy.sqrt(-numpy.sin(delta - phi)*numpy.sin(delta + phi)/numpy.cos(delta)**2) + 1)/numpy.cos(phi)**2 - 1
+    return 2 * (numpy.sqrt(-numpy.sin(delta - phi) * numpy.sin(delta + phi) / numpy.cos(delta) ** 2) + 1) / numpy.cos(phi) ** 2 - 1
 
 
 def static_bound_upper(nu, mu_e, tan_delta, A1, A2, omega_th_sq):
@@ -74,9 +74,9 @@ def static_bound_upper(nu, mu_e, tan_delta, A1, A2, omega_th_sq):
     """
     _x0 = numpy.sin(nu)
     _x1 = numpy.cos(nu)
-    _x2 = _x0*_x1
-    _x3 = tan_delta*numpy.sinh(mu_e)*numpy.cosh(mu_e)
-    return (_x2*omega_th_sq + _x3*(A1*_x1**2 + A2*_x0**2))/(_x2 + _x3)
+    _x2 = _x0 * _x1
+    _x3 = tan_delta * numpy.sinh(mu_e) * numpy.cosh(mu_e)
+    return (_x2 * omega_th_sq + _x3 * (A1 * _x1 ** 2 + A2 * _x0 ** 2)) / (_x2 + _x3)
 
 
 def static_bound_lower(nu, mu_e, tan_delta, A1, A2, omega_th_sq):
@@ -86,5 +86,5 @@ def static_bound_lower(nu, mu_e, tan_delta, A1, A2, omega_th_sq):
     """
     _x0 = numpy.sin(nu)
     _x1 = numpy.cos(nu)
-    _x2 = tan_delta*numpy.sinh(mu_e)*numpy.cosh(mu_e)
-    return (_x0*_x1*omega_th_sq - _x2*(A1*_x1**2 + A2*_x0**2))/(_x0*_x1 - _x2)
+    _x2 = tan_delta * numpy.sinh(mu_e) * numpy.cosh(mu_e)
+    return (_x0 * _x1 * omega_th_sq - _x2 * (A1 * _x1 ** 2 + A2 * _x0 ** 2)) / (_x0 * _x1 - _x2)

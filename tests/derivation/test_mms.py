@@ -2,7 +2,7 @@
 
 The oracle test checks each generated source against a 50-digit evaluation of its own SymPy
 expression. Here the residual is rebuilt from the *solver's* kernels instead — the relative
-momentum form of derivation/balance.py (flux_mass_m, flux_transport_m + flux_pressure_m, the m-form sources)
+momentum form of derivation/variables.py (flux_mass_m, flux_transport_m + flux_pressure_m, the m-form sources)
 with each physics switch applied the way regolith_ref/grid.py applies it — and differentiated by
 complex step, f′(x) = Im f(x + iη)/η, which has no subtractive cancellation, so it is exact to
 rounding. Agreement to a few ulps of the terms' magnitude shows that the manufactured model is
@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from regolith_ref import Body
-from regolith_ref._generated import balance, geometry, gravity, statics
+from regolith_ref._generated import closure, conservation, geometry, gravity, kernels, statics, variables
 from verification._generated import mms
 
 EPS = np.finfo(float).eps
@@ -39,17 +39,17 @@ def _solver_terms(nu, t, mu_e, omega, epsilon, tan_delta, k, body, without):
     rate, alpha, k_model = on["coriolis"] * omega, on["curvature"] * body.alpha, on["pressure"] * k
     g, sqrt_g, beta = geometry.metric_g(nu, mu_e), geometry.sqrt_g(nu, mu_e), geometry.beta(nu)
     u = mms.exact_velocity(nu, t)
-    q1 = balance.mass_from_depth(mms.exact_depth(nu, t, mu_e), g)
-    m = balance.momentum_from_velocity(q1, u, sqrt_g)
-    q2 = balance.q2_from_momentum(m, q1, epsilon, rate)
-    psi = balance.basal_pressure(u, g, alpha, gravity.gravity_b1(nu, mu_e, omega, body.A1, body.A2), rate)
-    F1 = balance.flux_mass_m(m, g)
-    F2 = (balance.flux_transport_m(u, m, q1, sqrt_g, epsilon, rate)
-          + balance.flux_pressure_m(q1, g, psi, epsilon, k_model))
-    sources = [on["gravity"] * balance.source_gravity(q1, sqrt_g, gravity.gravity_b2(nu, mu_e, omega, body.omega_th_sq)),
-               on["curvature"] * balance.source_curvature_m(u, m, q1, sqrt_g, beta, epsilon, rate),
-               on["curvature"] * on["pressure"] * balance.source_pressure(q1, g, beta, psi, epsilon, k_model),
-               on["friction"] * balance.source_friction(q1, psi, tan_delta, 1.0)]  # σ = sgn ū₂ = +1
+    q1 = conservation.mass_from_depth(mms.exact_depth(nu, t, mu_e), g)
+    m = kernels.momentum_from_velocity(q1, u, sqrt_g)
+    q2 = variables.q2_from_momentum(m, q1, epsilon, rate)
+    psi = closure.basal_pressure(u, g, alpha, gravity.gravity_b1(nu, mu_e, omega, body.A1, body.A2), rate)
+    F1 = variables.flux_mass_m(m, g)
+    F2 = (variables.flux_transport_m(u, m, q1, sqrt_g, epsilon, rate)
+          + kernels.flux_pressure_m(q1, g, psi, epsilon, k_model))
+    sources = [on["gravity"] * conservation.source_gravity(q1, sqrt_g, gravity.gravity_b2(nu, mu_e, omega, body.omega_th_sq)),
+               on["curvature"] * variables.source_curvature_m(u, m, q1, sqrt_g, beta, epsilon, rate),
+               on["curvature"] * on["pressure"] * conservation.source_pressure(q1, g, beta, psi, epsilon, k_model),
+               on["friction"] * conservation.source_friction(q1, psi, tan_delta, 1.0)]  # σ = sgn ū₂ = +1
     return q1, q2, F1, F2, sources
 
 

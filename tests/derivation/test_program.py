@@ -27,7 +27,7 @@ def test_rendered_kernel_is_the_steps_in_order_with_temporaries_dropped():
     program, args = _program()
     source = build.render_program("kernel", program, args, "doc")
     body = [line.strip() for line in source.splitlines()[5:]]
-    assert body == ["d = y - x", "s = d**2", "out = s + x", "del s", "return (out, d)"]
+    assert body == ["d = y - x", "s = d ** 2", "out = s + x", "del s", "return (out, d)"]
     namespace = {"numpy": np}
     exec(source, namespace)
     x, y = np.array([1.0, 2.0]), np.array([4.0, -1.0])

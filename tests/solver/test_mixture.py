@@ -308,7 +308,7 @@ def test_face_fractions_conserve_the_small_grains_of_each_cell(phi, q1, spread):
 def test_the_big_grains_carry_the_rest_of_the_flux_at_their_speed_factor(phi, eta):
     """(5.6) with inverse grading: per unit bulk flux the big grains carry 1 − small_flux, at mean
     speed (1 − small_flux)/(1 − Φ̄) = 1 + (1 − η)Φ̄ (big_speed_factor) times the bulk's."""
-    from regolith_ref._generated import balance
+    from regolith_ref._generated import kernels
 
-    small = balance.small_flux(phi, 1.0, eta)
-    assert math.isclose((1.0 - small) / (1.0 - phi), balance.big_speed_factor(phi, eta), rel_tol=1e-12)
+    small = kernels.small_flux(phi, 1.0, eta)
+    assert math.isclose((1.0 - small) / (1.0 - phi), kernels.big_speed_factor(phi, eta), rel_tol=1e-12)

@@ -149,7 +149,7 @@ def test_physics_switches_enter_as_zero_coefficients():
 def test_pressure_switch_removes_exactly_the_pressure_terms():
     """With u = 0 everywhere the only pressure effects are the face pressure flux and the β
     source; switching pressure off changes R by exactly their divergence and source."""
-    from regolith_ref._generated import balance
+    from regolith_ref._generated import conservation
     scene = Scene(omega=0.6, delta_deg=5.0, cells=32, initial=Initial(kind="dune", nu0=1.0, amplitude=2.0,
                                                                        width=0.4, base=0.2))
     run_on, run_off = runner([scene]), runner([scene.replace(pressure=False)])
@@ -159,7 +159,7 @@ def test_pressure_switch_removes_exactly_the_pressure_terms():
     # The cell kernel carries √g b₂ as one coefficient (kernels.cell_coefficients), so the gravity
     # source is q₁·(√g b₂) to the bit; that coefficient is √g b₂ to rounding.
     assert np.allclose(grid.sqrt_g_b2, grid.sqrt_g * grid.b2, rtol=4 * np.finfo(float).eps, atol=0.0)
-    assert np.all(off.R == balance.source_gravity(run_on.state.q1, 1.0, grid.sqrt_g_b2))
+    assert np.all(off.R == conservation.source_gravity(run_on.state.q1, 1.0, grid.sqrt_g_b2))
     assert np.any(on.R != off.R)
 
 

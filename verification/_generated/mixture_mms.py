@@ -12,7 +12,7 @@ def exact_depth(nu, t, mu_e):
 
     Operations: 14.
     """
-    return ((3/10)*numpy.sin(nu - 1/2*t) + 1)/numpy.sqrt(numpy.sin(nu)**2 + numpy.sinh(mu_e)**2)
+    return (3 / 10 * numpy.sin(nu - 1 / 2 * t) + 1) / numpy.sqrt(numpy.sin(nu) ** 2 + numpy.sinh(mu_e) ** 2)
 
 
 def exact_velocity(nu, t):
@@ -20,7 +20,7 @@ def exact_velocity(nu, t):
 
     Operations: 6.
     """
-    return (1/20)*numpy.cos(nu + (1/3)*t) + 1/10
+    return 1 / 20 * numpy.cos(nu + 1 / 3 * t) + 1 / 10
 
 
 def exact_small_fraction(nu, t):
@@ -28,7 +28,7 @@ def exact_small_fraction(nu, t):
 
     Operations: 7.
     """
-    return (1/5)*numpy.sin(2*nu + (1/4)*t) + 1/2
+    return 1 / 5 * numpy.sin(2 * nu + 1 / 4 * t) + 1 / 2
 
 
 def source(nu, t, mu_e, omega, epsilon, tan_delta, k, A1, A2, omega_th_sq, eta):
@@ -36,67 +36,67 @@ def source(nu, t, mu_e, omega, epsilon, tan_delta, k, A1, A2, omega_th_sq, eta):
 
     Operations: 231.
     """
-    _x0 = nu - 1/2*t
-    _x1 = (3/10)*numpy.sin(_x0) + 1
-    _x2 = nu + (1/3)*t
+    _x0 = nu - 1 / 2 * t
+    _x1 = 3 / 10 * numpy.sin(_x0) + 1
+    _x2 = nu + 1 / 3 * t
     _x3 = numpy.sin(_x2)
-    _x4 = _x1*_x3
-    _x5 = (1/20)*_x4
+    _x4 = _x1 * _x3
+    _x5 = 1 / 20 * _x4
     _x6 = numpy.cos(_x0)
-    _x7 = (1/20)*numpy.cos(_x2) + 1/10
+    _x7 = 1 / 20 * numpy.cos(_x2) + 1 / 10
     _x8 = numpy.sin(nu)
-    _x9 = _x8**2
+    _x9 = _x8 ** 2
     _x10 = numpy.sinh(mu_e)
-    _x11 = _x10**2 + _x9
+    _x11 = _x10 ** 2 + _x9
     _x12 = numpy.sqrt(_x11)
-    _x13 = (3/20)*_x6
-    _x14 = _x12*_x13
-    _x15 = _x11*_x4
-    _x16 = _x11*_x7
-    _x17 = _x1*_x11
-    _x18 = epsilon*omega
-    _x19 = (3/10)*_x6
-    _x20 = _x18*_x19
-    _x21 = omega**2
+    _x13 = 3 / 20 * _x6
+    _x14 = _x12 * _x13
+    _x15 = _x11 * _x4
+    _x16 = _x11 * _x7
+    _x17 = _x1 * _x11
+    _x18 = epsilon * omega
+    _x19 = 3 / 10 * _x6
+    _x20 = _x18 * _x19
+    _x21 = omega ** 2
     _x22 = numpy.cos(nu)
-    _x23 = _x22*_x8
-    _x24 = _x1*_x12
-    _x25 = _x7**2
-    _x26 = _x11**(-1.0)
+    _x23 = _x22 * _x8
+    _x24 = _x1 * _x12
+    _x25 = _x7 ** 2
+    _x26 = 1 / _x11
     _x27 = numpy.cosh(mu_e)
-    _x28 = _x10*_x27
-    _x29 = _x26*_x28
-    _x30 = 2*_x7
-    _x31 = -A1*_x22**2 - A2*_x9 + _x21
-    _x32 = _x12**(-1.0)
-    _x33 = _x28*_x31*_x32 + _x30*omega
-    _x34 = _x12*_x33 + _x25*_x29
-    _x35 = _x11**2
-    _x36 = _x1**2
-    _x37 = _x18*_x36
-    _x38 = _x1*_x16 + _x11*_x37
-    _x39 = _x38**2
-    _x40 = _x1**(-1.0)
-    _x41 = _x23*_x40
-    _x42 = _x18*_x24
-    _x43 = epsilon*k
-    _x44 = _x36*_x43
-    _x45 = (1/2)*_x11*_x44
-    _x46 = 2*_x23
-    _x47 = _x46/_x35
-    _x48 = _x23*_x32
-    _x49 = _x11**(-3/2)
-    _x50 = _x1*_x23
-    _x51 = _x6*_x7
-    _x52 = (3/10)*_x51
-    _x53 = (3/5)*_x11
-    _x54 = _x18*_x6
-    _x55 = (1/10)*_x3
-    _x56 = 2*nu + (1/4)*t
+    _x28 = _x10 * _x27
+    _x29 = _x26 * _x28
+    _x30 = 2 * _x7
+    _x31 = -A1 * _x22 ** 2 - A2 * _x9 + _x21
+    _x32 = 1 / _x12
+    _x33 = _x28 * _x31 * _x32 + _x30 * omega
+    _x34 = _x12 * _x33 + _x25 * _x29
+    _x35 = _x11 ** 2
+    _x36 = _x1 ** 2
+    _x37 = _x18 * _x36
+    _x38 = _x1 * _x16 + _x11 * _x37
+    _x39 = _x38 ** 2
+    _x40 = 1 / _x1
+    _x41 = _x23 * _x40
+    _x42 = _x18 * _x24
+    _x43 = epsilon * k
+    _x44 = _x36 * _x43
+    _x45 = 1 / 2 * _x11 * _x44
+    _x46 = 2 * _x23
+    _x47 = _x46 / _x35
+    _x48 = _x23 * _x32
+    _x49 = _x11 ** (-3 / 2)
+    _x50 = _x1 * _x23
+    _x51 = _x6 * _x7
+    _x52 = 3 / 10 * _x51
+    _x53 = 3 / 5 * _x11
+    _x54 = _x18 * _x6
+    _x55 = 1 / 10 * _x3
+    _x56 = 2 * nu + 1 / 4 * t
     _x57 = numpy.cos(_x56)
-    _x58 = (1/5)*numpy.sin(_x56) + 1/2
-    _x59 = _x58*(1 - eta)
-    _x60 = (2/5)*_x1*_x57*_x7
+    _x58 = 1 / 5 * numpy.sin(_x56) + 1 / 2
+    _x59 = _x58 * (1 - eta)
+    _x60 = 2 / 5 * _x1 * _x57 * _x7
     _x61 = _x59 + eta
-    _x62 = _x58*_x61
-    return (-_x14 - _x5 + (3/10)*_x6*_x7, -_x13*_x16 - 1/60*_x15 - _x17*_x20 + (1/2)*_x22*_x26*_x34*_x36*_x8*epsilon*(k + 1) - _x23*_x24*(-_x21 + omega_th_sq) - _x24*_x34*tan_delta + _x26*(-_x1*_x18*_x38*_x48 - _x12*_x20*_x38 - _x17*_x19*_x34*_x43 - _x19*_x32*_x39/_x36 - _x23*_x34*_x44 + _x32*_x38*_x40*(-1/10*_x15 + (6/5)*_x17*_x54 + 4*_x23*_x37 + 4*_x50*_x7 + _x51*_x53) - _x39*_x41*_x49 - _x42*(_x1*_x53*_x54 - _x11*_x5 + _x11*_x52 + _x30*_x50 + _x37*_x46) - _x45*(_x12*(_x10*_x27*_x32*(A1*_x46 - A2*_x46) - _x23*_x28*_x31*_x49 - _x55*omega) - _x25*_x28*_x47 - _x29*_x55*_x7 + _x33*_x48)) - _x47*(_x32*_x39*_x40 - _x34*_x45 - _x38*_x42) - _x41*(-((_x1)*(_x1)*(_x1)*(_x1))*_x21*_x35*epsilon**2 + _x39)/_x11**(5/2), -_x14*_x58 + (1/20)*_x24*_x57 - _x5*_x62 + _x52*_x62 + _x59*_x60 + _x60*_x61)
+    _x62 = _x58 * _x61
+    return (-_x14 - _x5 + 3 / 10 * _x6 * _x7, -_x13 * _x16 - 1 / 60 * _x15 - _x17 * _x20 + 1 / 2 * _x22 * _x26 * _x34 * _x36 * _x8 * epsilon * (k + 1) - _x23 * _x24 * (-_x21 + omega_th_sq) - _x24 * _x34 * tan_delta + _x26 * (-_x1 * _x18 * _x38 * _x48 - _x12 * _x20 * _x38 - _x17 * _x19 * _x34 * _x43 - _x19 * _x32 * _x39 / _x36 - _x23 * _x34 * _x44 + _x32 * _x38 * _x40 * (-1 / 10 * _x15 + 6 / 5 * _x17 * _x54 + 4 * _x23 * _x37 + 4 * _x50 * _x7 + _x51 * _x53) - _x39 * _x41 * _x49 - _x42 * (_x1 * _x53 * _x54 - _x11 * _x5 + _x11 * _x52 + _x30 * _x50 + _x37 * _x46) - _x45 * (_x12 * (_x10 * _x27 * _x32 * (A1 * _x46 - A2 * _x46) - _x23 * _x28 * _x31 * _x49 - _x55 * omega) - _x25 * _x28 * _x47 - _x29 * _x55 * _x7 + _x33 * _x48)) - _x47 * (_x32 * _x39 * _x40 - _x34 * _x45 - _x38 * _x42) - _x41 * (-(_x1 * _x1 * _x1 * _x1) * _x21 * _x35 * epsilon ** 2 + _x39) / _x11 ** (5 / 2), -_x14 * _x58 + 1 / 20 * _x24 * _x57 - _x5 * _x62 + _x52 * _x62 + _x59 * _x60 + _x60 * _x61)
