@@ -176,6 +176,12 @@ def build(root=None):
             path = target / f"{notebook}.py"
             path.write_text(render_module(notebook))
             written.append(path)
+        if folder == PACKAGE_DIR:  # the compiled backend's variant of the solver's kernels
+            from derivation import build_numba
+
+            path = target / f"{build_numba.MODULE}.py"
+            path.write_text(build_numba.render_module())
+            written.append(path)
     return written
 
 

@@ -27,6 +27,8 @@ _FEW_CELLS = ("on fewer cells a wet/dry front is one cell wide and its near-empt
 LIMITERS = ("minmod", "mc", "none")
 INTEGRATORS = ("ssp-rk2", "ssp-rk3")
 VARIABLES = ("momentum", "velocity", "equilibrium")
+# What advances the scene (regolith_ref.backends): the NumPy reference, or the same scheme compiled.
+BACKENDS = ("numpy", "numba")
 # Far beyond the paper's ranges (|ω| ~ ω_sh ≈ 1, H ~ 1) yet far from overflow and underflow: at
 # |ω| = 1e6 on μ_E = 50 the effective gravity is ~1e33 (ω² cosh²μ_E); H = 1e±300 breaks the first step.
 OMEGA_MAX = 1e6
@@ -76,6 +78,7 @@ class Scene:
     integrator: str = "ssp-rk2"
     variables: str = "momentum"  # what the momentum equation reconstructs: m, or ū₂ (TVD at fronts)
     preset: str | None = None  # the numerics preset the knobs came from (regolith_ref.presets)
+    backend: str = "numpy"  # regolith_ref.backends: "numba" needs the optional dependency (".[fast]")
     coriolis: bool = True
     curvature: bool = True
     pressure: bool = True
@@ -112,7 +115,7 @@ class Scene:
     def batch_key(self):
         """What scenes advanced as one batch must share (``solve``, sweeps' chunks): the grid and
         the numerics that fix the operator's arithmetic."""
-        return (self.cells, self.limiter, self.theta, self.integrator, self.variables)
+        return (self.cells, self.limiter, self.theta, self.integrator, self.variables, self.backend)
 
     @property
     def times(self):
@@ -169,7 +172,8 @@ _TABLES = {
                 "base": "base"},
     "numerics": {"cells": "cells", "t_end": "t_end", "cfl": "cfl", "limiter": "limiter", "theta": "theta",
                  "integrator": "integrator", "variables": "variables", "preset": "preset",
-                 "max_steps": "max_steps", "max_snapshot_gb": "max_snapshot_gb"},
+                 "max_steps": "max_steps", "max_snapshot_gb": "max_snapshot_gb",
+                 "backend": "backend"},
     "physics": {"coriolis": "coriolis", "curvature": "curvature", "pressure": "pressure",
                 "shedding": "shedding"},
     "output": {"times": "output_times"},
@@ -270,6 +274,8 @@ def _validate(scene):
         raise SceneError(f"numerics.variables must be one of {', '.join(VARIABLES)} (got {scene.variables!r})")
     if scene.variables == "equilibrium":
         _equilibrium_applies(scene)
+    if scene.backend not in BACKENDS:
+        raise SceneError(f"numerics.backend must be one of {', '.join(BACKENDS)} (got {scene.backend!r})")
     if scene.integrator not in INTEGRATORS:
         raise SceneError(f"numerics.integrator must be one of {', '.join(INTEGRATORS)} (got {scene.integrator!r})")
     for name in ("coriolis", "curvature", "pressure", "shedding"):

@@ -8,11 +8,11 @@ and stopping, and its rows never mix with the others', so a batched result equal
 run alone. A binary mixture (§5) also carries q₃; batches without one carry nothing extra.
 """
 
+from regolith_ref import backends
 from regolith_ref.controller import Controller
 from regolith_ref.grid import build_grid
 from regolith_ref.scene import Scene
 from regolith_ref.state import State
-from regolith_ref.stepper import Stepper
 
 
 def solve(scene, source=None, initial_state=None, progress=None):
@@ -28,7 +28,7 @@ def solve(scene, source=None, initial_state=None, progress=None):
     if not scenes:
         return []
     if len({s.batch_key for s in scenes}) != 1:
-        raise ValueError("a batch must share numerics.cells, limiter, theta, integrator and variables")
+        raise ValueError("a batch must share numerics.cells, limiter, theta, integrator, variables and backend")
     states = [_state(scene, initial_state, "initial_state")] if single else _batch_states(scenes, initial_state)
     if source is not None and not callable(source):
         raise TypeError(f"source must be a function (nu, t) -> (s1, s2) (got {type(source).__name__})")
@@ -38,10 +38,11 @@ def solve(scene, source=None, initial_state=None, progress=None):
 
 def runner(scenes, source=None, states=None, progress=None):
     """The ``Controller`` of a batch, ready to run: its ``State`` at t = 0 and its ``Stepper``
-    (``solve`` without the checks of its arguments; for studies that look inside a run)."""
+    (``solve`` without the checks of its arguments; for studies that look inside a run), of the
+    scenes' ``numerics.backend``."""
     grid = build_grid(scenes)
     state = State.initial(scenes, grid, states or [None] * len(scenes))
-    return Controller(scenes, Stepper(scenes, grid, source), state, progress)
+    return Controller(scenes, backends.stepper(scenes, grid, source), state, progress)
 
 
 def _batch(scenes):

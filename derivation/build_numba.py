@@ -1,0 +1,158 @@
+"""The compiled variant of the solver's kernels: ``regolith_ref/_generated/kernels_numba.py``.
+
+Not a second printing of the derivation but a translation of the NumPy module's own syntax trees
+(``regolith_ref/_generated/kernels.py``, from derivation/kernels.py): each function becomes a
+scalar function, one face side or one cell per call, ``@numba.njit(cache=True,
+error_model="numpy")`` (IEEE semantics; no fast-math, so nothing is contracted into fused
+multiply-adds). The NumPy calls become the scalar calls that evaluate the same operation
+(``numpy.sqrt`` → ``math.sqrt``; ``numpy.maximum``/``minimum`` → ``_maximum``/``_minimum``, which
+keep their semantics: the first argument where both are equal, NaN propagated), x**2 becomes x*x
+(what NumPy's square computes) and the ``del`` lines go. Every other node of the tree is kept, so a
+kernel evaluates the same operations in the same order and gives the same bits.
+
+The kernels the physics switches simplify also come specialised (``SWITCHES``): the switched-off
+terms set to zero as the grid sets them (ω for Coriolis off or a body at rest, α/g² and the β
+coefficients for curvature off, k and c_beta_p for pressure off), every operation that then has a
+zero operand folded (x·0 → 0, x ± 0 → x, 0 − x → −x, 0/x → 0) and every assignment no longer read
+dropped. Folding leaves the other nodes, and so their order, as they were: a specialised kernel
+gives the full kernel's values at those switches, up to the sign of a zero
+(tests/backends/test_numba_kernels.py).
+"""
+
+import ast
+import copy
+import itertools
+
+from derivation.build import HEADER, render_module as render_numpy_module
+
+NOTEBOOK = "kernels"
+MODULE = "kernels_numba"
+# Switched-off terms, as the grid switches them (regolith_ref/grid.py): the arguments that are zero.
+SWITCHES = {
+    "coriolis": ("omega",),
+    "curvature": ("alpha_g2", "c_beta", "c_beta_p"),
+    "pressure": ("k", "c_beta_p"),
+}
+DECORATOR = '@numba.njit(cache=True, error_model="numpy")'
+PRELUDE = f'''
+
+{DECORATOR}
+def _maximum(a, b):
+    """numpy.maximum on scalars: the first argument where a >= b, NaN propagated."""
+    return a if a >= b or a != a else b
+
+
+{DECORATOR}
+def _minimum(a, b):
+    """numpy.minimum on scalars: the first argument where a <= b, NaN propagated."""
+    return a if a <= b or a != a else b
+'''
+CALLS = {"numpy.sqrt": "math.sqrt", "numpy.maximum": "_maximum", "numpy.minimum": "_minimum"}
+
+
+def _is_zero(node):
+    return isinstance(node, ast.Constant) and node.value == 0
+
+
+class _Scalar(ast.NodeTransformer):
+    """NumPy calls to scalar calls, x**2 to x*x, and the names in ``zeros`` folded away."""
+
+    def __init__(self, zeros):
+        self.zeros = set(zeros)
+
+    def visit_Name(self, node):
+        return ast.Constant(0.0) if node.id in self.zeros else node
+
+    def visit_Call(self, node):
+        self.generic_visit(node)
+        name = ast.unparse(node.func)
+        if name == "abs" and _is_zero(node.args[0]):
+            return node.args[0]
+        if name in CALLS:
+            node.func = ast.parse(CALLS[name], mode="eval").body
+            if name == "numpy.sqrt" and _is_zero(node.args[0]):
+                return node.args[0]
+        assert not ast.unparse(node.func).startswith("numpy."), ast.unparse(node)
+        return node
+
+    def visit_UnaryOp(self, node):
+        self.generic_visit(node)
+        return node.operand if isinstance(node.op, ast.USub) and _is_zero(node.operand) else node
+
+    def visit_BinOp(self, node):
+        self.generic_visit(node)
+        left, right, op = node.left, node.right, node.op
+        if isinstance(op, ast.Pow) and isinstance(right, ast.Constant) and right.value == 2:
+            assert isinstance(left, ast.Name), ast.unparse(node)
+            return ast.BinOp(left, ast.Mult(), ast.Name(left.id, ast.Load()))
+        if isinstance(op, ast.Mult) and (_is_zero(left) or _is_zero(right)):
+            return ast.Constant(0.0)
+        if isinstance(op, ast.Div) and _is_zero(left):
+            return ast.Constant(0.0)
+        if isinstance(op, (ast.Add, ast.Sub)) and _is_zero(right):
+            return left
+        if isinstance(op, ast.Add) and _is_zero(left):
+            return right
+        if isinstance(op, ast.Sub) and _is_zero(left):
+            return ast.UnaryOp(ast.USub(), right)
+        return node
+
+
+def _scalar_body(function, zeros):
+    """The statements of ``function`` (a NumPy kernel's FunctionDef) as a scalar kernel's, with
+    the arguments ``zeros`` folded."""
+    transformer = _Scalar(zeros)
+    statements = []
+    for statement in function.body[1:]:
+        if isinstance(statement, ast.Delete):
+            continue
+        statement = transformer.visit(copy.deepcopy(statement))
+        if isinstance(statement, ast.Assign) and _is_zero(statement.value):
+            transformer.zeros.add(statement.targets[0].id)  # a step that is zero now: folded where it is read
+            continue
+        statements.append(statement)
+    while True:  # drop the steps nothing reads any more
+        read = {n.id for s in statements for n in ast.walk(s) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Load)}
+        kept = [s for s in statements if not isinstance(s, ast.Assign) or s.targets[0].id in read]
+        if len(kept) == len(statements):
+            return "\n".join(ast.unparse(ast.fix_missing_locations(s)) for s in statements)
+        statements = kept
+
+
+def variant_name(name, off):
+    """The name of kernel ``name`` with the switches ``off`` off."""
+    return name if not off else f"{name}_no_{'_'.join(off)}"
+
+
+def render_module():
+    """The source text of ``regolith_ref/_generated/kernels_numba.py``: every kernel of the NumPy
+    module but the once-per-scene coefficients, each switch combination that changes it as its own
+    function, and ``SPECIALISED``: kernel → switches off (a sorted tuple) → the function to call."""
+    tree = ast.parse(render_numpy_module(NOTEBOOK))
+    functions, table = [], []
+    combos = [off for n in range(len(SWITCHES) + 1) for off in itertools.combinations(SWITCHES, n)]
+    for function in (node for node in tree.body if isinstance(node, ast.FunctionDef)):
+        if function.name.endswith("_coefficients"):
+            continue  # evaluated once per scene, by NumPy
+        arguments = ", ".join(a.arg for a in function.args.args)
+        doc = ast.get_docstring(function).splitlines()[0]
+        bodies = {}
+        entries = []
+        for off in combos:
+            zeros = {s for switch in off for s in SWITCHES[switch]} & {a.arg for a in function.args.args}
+            body = _scalar_body(function, zeros)
+            if body not in bodies:
+                bodies[body] = variant_name(function.name, off)
+                text = doc if not off else f"``{function.name}`` with {', '.join(off)} off: {', '.join(sorted(zeros))} = 0 folded."
+                lines = "\n".join(f"    {line}" for line in body.splitlines())
+                functions.append(f'{DECORATOR}\ndef {bodies[body]}({arguments}):\n    """{text}"""\n{lines}\n')
+            entries.append(f"{off!r}: {bodies[body]}")
+        if len(bodies) > 1:
+            table.append(f'    "{function.name}": {{' + ", ".join(entries) + "},")
+    names = [f.split("def ", 1)[1].split("(", 1)[0] for f in functions]
+    quoted = ", ".join(f'"{n}"' for n in names + ["SPECIALISED"])
+    return (HEADER.format(notebook=NOTEBOOK) + f'"""Kernels derived in derivation/{NOTEBOOK}.py, compiled: one face side or '
+            'one cell per call (derivation/build_numba.py)."""\n\nimport math\n\nimport numba\n'
+            + f"\n__all__ = [{quoted}]\n" + PRELUDE + "\n\n" + "\n\n".join(functions)
+            + "\n\n# kernel → the switches off (in SWITCHES' order) → the kernel specialised to them\nSPECIALISED = {\n"
+            + "\n".join(table) + "\n}\n")

@@ -1,0 +1,102 @@
+"""The compiled backend's stepper: ``stepper.Stepper`` with its operator and stages in Numba
+(``numba_kt``), on the same ``State``.
+
+What the NumPy stepper does per step in Python (Δt, the step's rejection and redo, shedding and
+its ledger, the source callback) it still does here, through the base class; the operator and the
+stage update, the work per cell, are compiled. The kernels of a scene are the generated ones
+specialised to its physics switches (``kernels_numba.SPECIALISED``): Coriolis off or ω = 0,
+curvature off, pressure off each drop their terms' operations.
+"""
+
+import numpy as np
+
+from regolith_ref._generated import kernels_numba
+from regolith_ref.backends import numba_kt
+from regolith_ref.kt import Tendencies
+from regolith_ref.scene import SceneError
+from regolith_ref.stepper import Stepper
+from regolith_ref.timestepping import ssp_stages, stage_time
+
+EMPTY = np.empty((0, 0))
+
+
+class NumbaStepper(Stepper):
+    """Advances a ``State`` like ``Stepper``, its operator and stages compiled."""
+
+    def __init__(self, scenes, grid, source=None):
+        if scenes[0].variables == "equilibrium":
+            raise SceneError('numerics.backend = "numba" does not run numerics.variables = "equilibrium" yet '
+                             '(the well-balanced reconstruction): use numerics.backend = "numpy" for it')
+        super().__init__(scenes, grid, source)
+        B, N = len(scenes), grid.cells
+
+        def rows(*names):
+            return np.ascontiguousarray(np.stack([np.broadcast_to(getattr(grid, n), (B, N)) for n in names]))
+
+        self.cell = rows("inv_sqrt_g", "alpha_g2", "sqrt_g_b1", "sqrt_g_b2", "c_beta", "c_beta_p")
+        self.face = rows("inv_g_face", "alpha_g2_face", "sqrt_g_b1_face", "c_p_face", "sqrt_g_face")
+        self.g = rows("g")[0]
+        self.constants = np.ascontiguousarray(np.hstack([grid.epsilon, grid.omega_coriolis, grid.tan_delta,
+                                                         grid.k_active, grid.k_passive]))
+        limiter, theta, variables = self.numerics
+        self.flags = (numba_kt.LIMITERS[limiter], float(theta), variables == "velocity", bool(grid.k_varies))
+        self.groups = self._specialised_groups()
+
+    def _specialised_groups(self):
+        """The scenes grouped by the switches their grid turns off, with the kernels for each."""
+        grid, B = self.grid, len(self.scenes)
+        groups = {}
+        for b in range(B):
+            off = []
+            if grid.omega_coriolis[b, 0] == 0.0:
+                off.append("coriolis")
+            if not (self.cell[1, b].any() or self.face[1, b].any() or self.cell[4, b].any() or self.cell[5, b].any()):
+                off.append("curvature")
+            if grid.k_active[b, 0] == 0.0 and grid.k_passive[b, 0] == 0.0 and not self.cell[5, b].any():
+                off.append("pressure")
+            groups.setdefault(tuple(off), []).append(b)
+        specialised = kernels_numba.SPECIALISED
+        return [(tuple(specialised[name][off] for name in ("face_state", "cell_terms", "momentum_tendency",
+                                                             "flux_pressure_m")), np.array(rows, np.int64))
+                for off, rows in sorted(groups.items())]
+
+    def tendencies(self, state):
+        return self.operator(state, slice(None), self.grid, state.q1, state.m, state.q3, state.t)
+
+    def operator(self, state, rows, grid, q1, m, q3, t):
+        source = np.empty((0, 0, 0))
+        if self.source is not None:
+            parts = zip(*(self._source_terms(grid.nu, float(tb), rows) for tb in t))
+            source = np.ascontiguousarray(np.stack([np.asarray(x, float).reshape(q1.shape) for x in parts]))
+        q1, m = np.ascontiguousarray(q1), np.ascontiguousarray(m)
+        mixture = q3 is not None
+        out = np.empty((6 if mixture else 5,) + q1.shape)
+        speed = np.empty(q1.shape[0])
+        eta = np.zeros(q1.shape[0]) if state.eta is None else np.ascontiguousarray(state.eta[:, 0])
+        for kernels, group in self.groups:
+            numba_kt.tendencies(*kernels, group, q1, m, np.ascontiguousarray(q3) if mixture else EMPTY, eta,
+                                self.cell, self.face, self.g, self.constants, np.ascontiguousarray(state.q1_tol[:, 0]),
+                                grid.dnu, *self.flags, source, out, speed)
+        return Tendencies(L1=out[0], R=out[1], friction=out[2], speed=speed[:, None], u=out[3], psi=out[4],
+                          L3=out[5] if mixture else None)
+
+    def _stages(self, state, tend, tau):
+        start = (state.q1, state.m, state.q3)
+        t, dry = state.t, np.ascontiguousarray(state.q1_tol[:, 0])
+
+        def operator(stage_state, i):
+            tend_i = self.operator(state, slice(None), self.grid, *stage_state, t + tau * stage_time(self.weights, i))
+            return tend_i, tend_i.speed[:, 0]
+
+        def stage(a, start, current, tend, _):
+            (q1_0, m_0, q3_0), (q1, m, q3) = start, current
+            mixture = q3 is not None
+            out_q1, out_m = np.empty_like(q1), np.empty_like(m)
+            out_q3 = np.empty_like(q3) if mixture else EMPTY
+            numba_kt.stage(a, q1_0, m_0, q3_0 if mixture else EMPTY, q1, m, q3 if mixture else EMPTY, tend.L1,
+                           tend.R, tend.friction, tend.L3 if mixture else EMPTY, tau, dry, out_q1, out_m, out_q3)
+            if self.source is not None:
+                self._refuse_drained(state, slice(None), out_q1, tau)
+            return out_q1, out_m, out_q3 if mixture else None
+
+        return ssp_stages(self.weights, start, tend, tau, operator, stage)
