@@ -27,6 +27,9 @@ from derivation.build import HEADER, render_module as render_numpy_module
 
 NOTEBOOK = "kernels"
 MODULE = "kernels_numba"
+# What the well-balanced option (regolith_ref/balanced.py) evaluates per stage, from its chapters.
+EXTRAS = {"conservation": ("mass_from_depth", "depth_from_mass"),
+          "at_rest": ("equipotential_depth_parts", "equipotential_constant")}
 # Switched-off terms, as the grid switches them (regolith_ref/grid.py): the arguments that are zero.
 SWITCHES = {
     "coriolis": ("omega",),
@@ -129,6 +132,9 @@ def render_module():
     module but the once-per-scene coefficients, each switch combination that changes it as its own
     function, and ``SPECIALISED``: kernel → switches off (a sorted tuple) → the function to call."""
     tree = ast.parse(render_numpy_module(NOTEBOOK))
+    for notebook, names in EXTRAS.items():
+        tree.body += [node for node in ast.parse(render_numpy_module(notebook)).body
+                      if isinstance(node, ast.FunctionDef) and node.name in names]
     functions, table = [], []
     combos = [off for n in range(len(SWITCHES) + 1) for off in itertools.combinations(SWITCHES, n)]
     for function in (node for node in tree.body if isinstance(node, ast.FunctionDef)):
@@ -151,7 +157,8 @@ def render_module():
             table.append(f'    "{function.name}": {{' + ", ".join(entries) + "},")
     names = [f.split("def ", 1)[1].split("(", 1)[0] for f in functions]
     quoted = ", ".join(f'"{n}"' for n in names + ["SPECIALISED"])
-    return (HEADER.format(notebook=NOTEBOOK) + f'"""Kernels derived in derivation/{NOTEBOOK}.py, compiled: one face side or '
+    sources = ", ".join(f"derivation/{n}.py" for n in (NOTEBOOK, *EXTRAS))
+    return (HEADER.format(notebook=NOTEBOOK) + f'"""Kernels derived in {sources}, compiled: one face side or '
             'one cell per call (derivation/build_numba.py)."""\n\nimport math\n\nimport numba\n'
             + f"\n__all__ = [{quoted}]\n" + PRELUDE + "\n\n" + "\n\n".join(functions)
             + "\n\n# kernel → the switches off (in SWITCHES' order) → the kernel specialised to them\nSPECIALISED = {\n"

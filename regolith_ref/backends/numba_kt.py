@@ -16,11 +16,14 @@ is, so this equals ``kt``'s rule of applying it everywhere once any cell rests.
 import numba
 import numpy as np
 
-from regolith_ref._generated.kernels_numba import (_maximum, _minimum, big_speed_factor, cell_velocity,
+from regolith_ref._generated.kernels_numba import (_maximum, _minimum, big_speed_factor, cell_velocity, depth_from_mass,
+                                                   equipotential_constant, equipotential_depth_parts, mass_from_depth,
                                                    momentum_from_velocity, small_flux)
+from regolith_ref.balanced import EXCESS_MAX
 
 JIT = dict(cache=True, error_model="numpy")
 LIMITERS = {"minmod": 0, "mc": 1, "none": 2}
+LEVEL = 64 * np.finfo(float).eps  # ``balanced._level``: a difference of C at this level is round-off
 
 
 @numba.njit(**JIT)
@@ -111,14 +114,18 @@ def _species(phi_f, q1_f, f1, v_f, inv_g, eta):
 
 
 @numba.njit(**JIT)
-def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows, q1, m, q3, eta, cell, face, g,
+def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows, q1, m, q3, eta, cell, face, g, eq,
                constants, q1_tol, dnu, limiter, theta, velocity, k_varies, source, out, out_speed):
     """``kt.tendencies`` of the scenes ``rows``: writes (L₁, R, f, ū₂, ψ, L₃) into ``out`` (6, B, N)
     and the largest local speed into ``out_speed`` (B,). ``cell`` = (1/√g, α/g², √g b₁, √g b₂,
-    c_β, c_βp), ``face`` = (1/g, α/g², √g b₁, c_p, √g) at faces, ``constants`` = (ε, ω, tan δ,
-    k_act, k_pass) per scene; ``q3``, ``source`` of zero rows where there are none."""
+    c_β, c_βp), ``face`` = (1/g, α/g², √g b₁, c_p, √g, g) at faces, ``eq`` = (W, W at faces, P)
+    of the well-balanced option, ``constants`` = (ε, ω, tan δ, k_act, k_pass) per scene; ``q3``,
+    ``eq``, ``source`` of zero rows where there are none."""
     n = q1.shape[1]
     mixture = q3.shape[0] > 0
+    equilibrium = eq.shape[0] > 0
+    C, dC, use, excess, a_face = np.zeros(n), np.zeros(n), np.zeros(n, np.bool_), np.ones(n), np.zeros(n)
+    eq_plus, eq_minus = np.zeros(n), np.zeros(n)
     v, S, k_cell, du_cell, du_face = np.empty(n), np.empty(n), np.empty(n), np.zeros(n), np.zeros(n)
     slope1, slope2, q1_l, q1_r, m_l, m_r = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
     H1, H2_out, H2_in, H3 = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
@@ -152,6 +159,24 @@ def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows,
             if velocity:
                 m_l[j] = momentum_from_velocity(q1_l[j], m_l[j], face[4, b, j])
                 m_r[j] = momentum_from_velocity(q1_r[j], m_r[j], face[4, b, j])
+        if equilibrium:  # ``balanced.face_masses``: q₁ through the equipotential constant C
+            for j in range(n):
+                C[j] = equipotential_constant(depth_from_mass(q1b[j], g[b, j]), eq[0, b, j], eq[2, b, j])
+            _slopes(C, limiter, theta, dC)
+            for j in range(n):
+                d = 0.0 if abs(dC[j]) <= LEVEL * abs(C[j]) else dC[j]
+                plus = mass_from_depth(equipotential_depth_parts(C[j] + 0.5 * d, eq[1, b, j], eq[2, b, j]), face[5, b, j])
+                minus = mass_from_depth(equipotential_depth_parts(C[j] - 0.5 * d, eq[1, b, j - 1], eq[2, b, j]),
+                                        face[5, b, j - 1])
+                plus, minus = _maximum(plus, 0.0), _maximum(minus, 0.0)
+                wet = q1b[j] > tol
+                ratio = (plus + minus) / (2.0 * q1b[j]) if wet else 1.0
+                use[j] = wet and ratio <= EXCESS_MAX
+                eq_plus[j] = plus if use[j] else q1b[j] + 0.5 * slope1[j]
+                eq_minus[j] = minus if use[j] else q1b[j] - 0.5 * slope1[j]
+                excess[j] = _maximum(ratio, 1.0) if use[j] else 1.0
+            for j in range(n):
+                q1_l[j], q1_r[j] = _maximum(eq_plus[j], 0.0), _maximum(eq_minus[(j + 1) % n], 0.0)
         if mixture:
             q3b = q3[b]
             for j in range(n):
@@ -179,6 +204,7 @@ def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows,
             flux2 = 0.5 * (f2_l + f2_r) - 0.5 * a * (mr - ml)
             flux3 = 0.5 * (f3_l + f3_r) - 0.5 * a * (q3_r - q3_l) if mixture else 0.0
             speed = _maximum(speed, a)
+            a_face[j] = a
             H1[j], H2_out[j], H2_in[j], H3[j] = flux1, flux2, flux2, flux3
             if not (rest_l or rest_r):
                 continue
@@ -191,6 +217,9 @@ def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows,
             closed = False
             if not (into_l or into_r or front):
                 closed = dry_l and dry_r
+                if equilibrium and not closed:  # ``balanced.level_faces``: held by the balance, not by friction
+                    closed = (use[j] and use[jr] and abs(C[jr] - C[j]) <= LEVEL * abs(C[j])) or (use[j] and dry_r) \
+                        or (dry_l and use[jr])
                 if not closed:
                     pl = flux_pressure_m(0.0 if dry_l else q1b[j], g[b, j], psi[j], eps, k_cell[j])
                     pr = flux_pressure_m(0.0 if dry_r else q1b[jr], g[b, jr], psi[jr], eps, k_cell[jr])
@@ -203,11 +232,27 @@ def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows,
             H2_in[j] = p_r if closed else H2
             if mixture:
                 H3[j] = 0.0 if closed else (f3_r if into_l else (f3_l if into_r else flux3))
+        if equilibrium:
+            excess_speed = -np.inf
+            for j in range(n):
+                excess_speed = _maximum(excess_speed, excess[j] * _maximum(a_face[j], a_face[j - 1]))
+            speed = _maximum(speed, excess_speed)
         out_speed[b] = speed
-        L1, R, L3 = out[0, b], out[1, b], out[5, b]
+        L1, R, L3 = out[0, b], out[1, b], out[5 if mixture else 0, b]
         for j in range(n):
             l1 = (H1[j - 1] - H1[j]) / dnu
-            l2 = (H2_in[j - 1] - H2_out[j]) / dnu + S[j]
+            s = S[j]
+            if equilibrium and use[j]:  # ``balanced.source_at_rest``: the cell's own equilibrium pressures
+                q1_plus = mass_from_depth(equipotential_depth_parts(C[j], eq[1, b, j], eq[2, b, j]), face[5, b, j])
+                q1_minus = mass_from_depth(equipotential_depth_parts(C[j], eq[1, b, j - 1], eq[2, b, j]), face[5, b, j - 1])
+                p_plus = face_state(_maximum(q1_plus, 0.0), 0.0, face[0, b, j], face[1, b, j], face[2, b, j],
+                                    face[3, b, j], eps, omega, 1.0, tol)[4]
+                p_minus = face_state(_maximum(q1_minus, 0.0), 0.0, face[0, b, j - 1], face[1, b, j - 1],
+                                     face[2, b, j - 1], face[3, b, j - 1], eps, omega, 1.0, tol)[4]
+                s_rest = cell_terms(q1b[j], 0.0, 0.0, cell[1, b, j], cell[2, b, j], cell[3, b, j], cell[4, b, j],
+                                    cell[5, b, j], eps, omega, 1.0, tan_delta)[1]
+                s = (s - s_rest) + (p_plus - p_minus) / dnu
+            l2 = (H2_in[j - 1] - H2_out[j]) / dnu + s
             if source.shape[1] > 0:
                 l1 = l1 + source[0, b, j]
                 l2 = l2 + source[1, b, j]

@@ -13,7 +13,6 @@ import numpy as np
 from regolith_ref._generated import kernels_numba
 from regolith_ref.backends import numba_kt
 from regolith_ref.kt import Tendencies
-from regolith_ref.scene import SceneError
 from regolith_ref.stepper import Stepper
 from regolith_ref.timestepping import ssp_stages, stage_time
 
@@ -24,9 +23,6 @@ class NumbaStepper(Stepper):
     """Advances a ``State`` like ``Stepper``, its operator and stages compiled."""
 
     def __init__(self, scenes, grid, source=None):
-        if scenes[0].variables == "equilibrium":
-            raise SceneError('numerics.backend = "numba" does not run numerics.variables = "equilibrium" yet '
-                             '(the well-balanced reconstruction): use numerics.backend = "numpy" for it')
         super().__init__(scenes, grid, source)
         B, N = len(scenes), grid.cells
 
@@ -34,7 +30,8 @@ class NumbaStepper(Stepper):
             return np.ascontiguousarray(np.stack([np.broadcast_to(getattr(grid, n), (B, N)) for n in names]))
 
         self.cell = rows("inv_sqrt_g", "alpha_g2", "sqrt_g_b1", "sqrt_g_b2", "c_beta", "c_beta_p")
-        self.face = rows("inv_g_face", "alpha_g2_face", "sqrt_g_b1_face", "c_p_face", "sqrt_g_face")
+        self.face = rows("inv_g_face", "alpha_g2_face", "sqrt_g_b1_face", "c_p_face", "sqrt_g_face", "g_face")
+        self.eq = rows("eq_W", "eq_W_face", "eq_P") if grid.eq_W is not None else np.empty((0, 0, 0))
         self.g = rows("g")[0]
         self.constants = np.ascontiguousarray(np.hstack([grid.epsilon, grid.omega_coriolis, grid.tan_delta,
                                                          grid.k_active, grid.k_passive]))
@@ -75,7 +72,7 @@ class NumbaStepper(Stepper):
         eta = np.zeros(q1.shape[0]) if state.eta is None else np.ascontiguousarray(state.eta[:, 0])
         for kernels, group in self.groups:
             numba_kt.tendencies(*kernels, group, q1, m, np.ascontiguousarray(q3) if mixture else EMPTY, eta,
-                                self.cell, self.face, self.g, self.constants, np.ascontiguousarray(state.q1_tol[:, 0]),
+                                self.cell, self.face, self.g, self.eq, self.constants, np.ascontiguousarray(state.q1_tol[:, 0]),
                                 grid.dnu, *self.flags, source, out, speed)
         return Tendencies(L1=out[0], R=out[1], friction=out[2], speed=speed[:, None], u=out[3], psi=out[4],
                           L3=out[5] if mixture else None)
