@@ -36,6 +36,8 @@ SWITCHES = {
     "curvature": ("alpha_g2", "c_beta", "c_beta_p"),
     "pressure": ("k", "c_beta_p"),
 }
+# The kernels that come specialised (each name's variants are ``<name>_no_<switches>``).
+SPECIALISED_BASES = ("momentum_tendency", "face_state", "cell_terms", "flux_pressure_m")
 DECORATOR = '@numba.njit(cache=True, error_model="numpy")'
 PRELUDE = f'''
 

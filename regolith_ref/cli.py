@@ -65,6 +65,8 @@ def _parser():
     run.add_argument("--out", required=True, help="output folder")
     run.add_argument("--json", action="store_true", help="also print the summary as JSON")
     run.add_argument("--force", action="store_true", help="replace an output folder this program wrote")
+    run.add_argument("--backend", help="numpy (the reference) or numba (compiled, pip install \".[fast]\"); "
+                                       "overrides the scene's numerics.backend")
     equi = commands.add_parser("equipotential", help="the equal-area equipotential deposit (4.4) of a scene")
     equi.add_argument("scene", help="scene TOML file")
     equi.add_argument("--out", required=True, help="output folder")
@@ -137,11 +139,16 @@ def _table(out):
 
 def _scene_and_folder(args, command):
     """The validated scene and output folder, both checked before anything is computed."""
+    from regolith_ref import backends
     from regolith_ref.output import OutputError, check
     from regolith_ref.scene import Scene, SceneError
 
     try:
         scene = Scene.from_toml(args.scene)
+        if getattr(args, "backend", None) is not None:
+            backends.require(args.backend, key="--backend")
+            scene = scene.replace(backend=args.backend)
+        backends.require(scene.backend)
         folder, _ = check(args.out, command, force=args.force, inputs=[args.scene])
     except (SceneError, OutputError) as error:
         raise UsageError(str(error)) from None

@@ -6,6 +6,7 @@ at that input (κ = Σ|xᵢ ∂f/∂xᵢ|/|f|, computed at 50 digits): where the
 small difference of large terms, no double-precision evaluation can do better than κ·ε.
 """
 
+import ast
 import importlib
 import math
 
@@ -157,5 +158,44 @@ def test_generated_kernel_matches_50_digit_mpmath(notebook, name, expr, args):
                 bound = max(1e-12, 64 * EPS * float(kappa))
                 rel = float(abs(mpmath.mpf(float(g_)) - e_) / abs(e_))
                 assert rel <= bound, f"{name}{tuple(point)}: rel {rel:.3g} > {bound:.3g} (κ = {float(kappa):.3g})"
+
+    check()
+
+
+def _compiled_kernels():
+    from derivation import build_numba
+
+    source = (build.PACKAGE_DIR / f"{build_numba.MODULE}.py").read_text()
+    for function in (n for n in ast.parse(source).body if isinstance(n, ast.FunctionDef)):
+        if function.name.startswith("_"):
+            continue
+        base = next((b for b in build_numba.SPECIALISED_BASES if function.name.startswith(b + "_no_")), function.name)
+        yield pytest.param(function.name, base, tuple(a.arg for a in function.args.args), id=function.name)
+
+
+@pytest.mark.parametrize("name,base,args", list(_compiled_kernels()))
+def test_compiled_kernel_gives_the_numpy_kernels_bits(name, base, args):
+    """Each kernel of ``_generated/kernels_numba.py`` (derivation/build_numba.py) gives the bits of
+    the NumPy kernel it is translated from (so the 50-digit bound above holds for it too), and each
+    specialised one those of the full kernel with its switched-off arguments at zero."""
+    pytest.importorskip("numba")
+    from derivation import build_numba
+    from regolith_ref._generated import kernels_numba
+
+    compiled = getattr(kernels_numba, name)
+    modules = (importlib.import_module(f"regolith_ref._generated.{m}") for m in ("kernels", *build_numba.EXTRAS))
+    reference = next(getattr(m, base) for m in modules if hasattr(m, base))
+    zeros = {s for switch in build_numba.SWITCHES for s in build_numba.SWITCHES[switch]
+             if f"_{switch}" in name[len(base):]}
+
+    @given(_inputs(base, args))
+    def check(point):
+        point = [0.0 if a in zeros else x for a, x in zip(args, point)]
+        want = reference(*[np.array([x]) for x in point])
+        got = compiled(*point)
+        want, got = (want, got) if isinstance(want, tuple) else ((want,), (got,))
+        for w, g in zip(want, got):
+            w = float(np.asarray(w).ravel()[0])
+            assert g == w or (math.isnan(g) and math.isnan(w)), (name, point, g, w)
 
     check()

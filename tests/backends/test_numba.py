@@ -1,0 +1,143 @@
+"""The compiled backend (numerics.backend = "numba", regolith_ref/backends): the NumPy reference's
+results bit for bit (final q₁, q₂, Φ̄, snapshot times, shed ledger, every summary key) on every
+scene of scenes/ and every numerics and physics option, alone and in batches; its refusals."""
+
+import glob
+import json
+import math
+import pathlib
+import warnings
+
+import numpy as np
+import pytest
+
+from regolith_ref import Scene, solve
+from regolith_ref.cli import main
+from regolith_ref.solver import runner
+
+numba = pytest.importorskip("numba")
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent.parent
+SCENES = sorted(glob.glob(str(ROOT / "scenes" / "*.toml")))
+FIG11A = Scene.from_toml(ROOT / "scenes" / "fig11a.toml").replace(cells=128, t_end=2.0, output_times=(0.25,))
+
+
+def _small(path, cells=128, t_end=2.0):
+    scene = Scene.from_toml(path)
+    t_end = min(scene.t_end, t_end)
+    return scene.replace(cells=cells, t_end=t_end, output_times=tuple(t for t in scene.output_times if t <= t_end))
+
+
+def _run(scenes, backend, **kw):
+    batch = [s.replace(backend=backend) for s in scenes] if isinstance(scenes, list) else scenes.replace(backend=backend)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        results = solve(batch, **kw)
+    return results if isinstance(results, list) else [results]
+
+
+def _assert_same(scenes, **kw):
+    """Both backends' results: every array and every summary value equal (bit for bit; −0 = 0)."""
+    for a, b in zip(_run(scenes, "numpy", **kw), _run(scenes, "numba", **kw)):
+        for name in ("t", "q1", "q2", "h", "u", "H"):
+            assert np.array_equal(getattr(a, name), getattr(b, name)), name
+        assert (a.phi is None) == (b.phi is None) and (a.phi is None or np.array_equal(a.phi, b.phi))
+        assert a.shed.keys() == b.shed.keys() and all(np.array_equal(a.shed[k], b.shed[k]) for k in a.shed)
+        assert json.dumps(a.summary, sort_keys=True) == json.dumps(b.summary, sort_keys=True)
+    return a
+
+
+@pytest.mark.parametrize("path", SCENES, ids=[pathlib.Path(p).stem for p in SCENES])
+def test_every_scene_gives_the_numpy_results_bit_for_bit(path):
+    _assert_same(_small(path))
+
+
+@pytest.mark.parametrize("numerics", [dict(limiter="mc"), dict(limiter="none", t_end=0.5), dict(theta=1.5),
+                                      dict(integrator="ssp-rk3"), dict(variables="velocity"),
+                                      dict(variables="equilibrium", t_end=0.5), dict(phi_deg=20.0),
+                                      dict(coriolis=False), dict(curvature=False), dict(pressure=False),
+                                      dict(shedding=False, omega=1.2), dict(omega=0.0),
+                                      dict(coriolis=False, curvature=False, pressure=False, shedding=False)],
+                         ids=lambda d: ",".join(f"{k}={v}" for k, v in d.items()))
+def test_every_option_gives_the_numpy_results_bit_for_bit(numerics):
+    _assert_same(FIG11A.replace(**numerics))
+
+
+def test_a_shedding_scene_keeps_the_same_ledger():
+    """Post-critical (figure 12(a)): mass shed on both backends, the same cells at the same times."""
+    result = _assert_same(_small(ROOT / "scenes" / "fig12a.toml", t_end=3.0))
+    assert result.summary["mass_shed"] > 0.0
+
+
+def test_a_batch_mixing_physics_switches_and_mixtures_gives_the_numpy_results():
+    """Rows of one batch take different specialised kernels (and a mixture beside mono-disperse
+    rows): each row as NumPy computes it."""
+    mixture = _small(ROOT / "scenes" / "fig19.toml")
+    scenes = [FIG11A, FIG11A.replace(coriolis=False), FIG11A.replace(pressure=False, omega=1.2),
+              FIG11A.replace(curvature=False, phi_deg=10.0), mixture.replace(cells=128)]
+    _assert_same(scenes)
+
+
+def test_manufactured_sources_give_the_numpy_results():
+    """A source callback (s₁, s₂) of the manufactured solution, and (s₁, s₂, s₃) with a mixture."""
+    from verification.mms import exact, residual_source
+
+    scene = Scene(mu_e=0.4, omega=0.34, delta_deg=4.0, epsilon=0.004, t_end=0.3, cfl=0.3, cells=64, limiter="none")
+    x = (np.arange(64) + 0.5) * 2 * math.pi / 64
+    _assert_same(scene, source=residual_source(scene), initial_state=exact(scene, x, 0.0))
+    mix = scene.replace(mixture=_small(ROOT / "scenes" / "fig19.toml").mixture)
+    _assert_same(mix, source=lambda nu, t: (0.0 * nu, 0.0 * nu, 1e-3 * np.cos(nu) ** 2),
+                 initial_state=(*exact(scene, x, 0.0), 0.5 + 0.0 * x))
+
+
+def test_the_backend_is_the_compiled_one():
+    """The twin of the equality tests: the numba scene really runs the compiled stepper."""
+    from regolith_ref.backends.numba_stepper import NumbaStepper
+    from regolith_ref.stepper import Stepper
+
+    assert type(runner([FIG11A]).stepper) is Stepper
+    assert type(runner([FIG11A.replace(backend="numba")]).stepper) is NumbaStepper
+
+
+def test_the_specialised_kernels_are_the_ones_the_switches_allow():
+    from regolith_ref._generated import kernels_numba
+
+    stepper = runner([FIG11A.replace(backend="numba"), FIG11A.replace(backend="numba", coriolis=False),
+                      FIG11A.replace(backend="numba", omega=0.0, pressure=False)]).stepper
+    chosen = {tuple(rows): kernels[0] for kernels, rows in stepper.groups}
+    assert chosen == {(0,): kernels_numba.face_state, (1,): kernels_numba.face_state_no_coriolis,
+                      (2,): kernels_numba.face_state_no_coriolis_pressure}
+
+
+def test_a_bad_backend_names_the_key():
+    from regolith_ref.scene import SceneError
+
+    with pytest.raises(SceneError, match=r"numerics.backend must be one of numpy, numba"):
+        FIG11A.replace(backend="fortran")
+
+
+def test_run_backend_flag_overrides_the_scene_and_a_bad_one_exits_2(tmp_path, capsys):
+    scene = tmp_path / "s.toml"
+    scene.write_text((ROOT / "scenes" / "fig11a.toml").read_text().replace("cells = 1024", "cells = 64")
+                     .replace("t_end = 200.0", "t_end = 0.5").replace("times = [0.0, 2.0, 4.0, 8.0, 16.0]", "times = []"))
+    assert main(["run", str(scene), "--out", str(tmp_path / "a"), "--backend", "numba"]) == 0
+    assert main(["run", str(scene), "--out", str(tmp_path / "b")]) == 0
+    a, b = np.load(tmp_path / "a" / "result.npz"), np.load(tmp_path / "b" / "result.npz")
+    assert all(np.array_equal(a[k], b[k]) for k in a.files)
+    capsys.readouterr()
+    assert main(["run", str(scene), "--out", str(tmp_path / "c"), "--backend", "cuda"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "--backend must be one of numpy, numba" in err
+    assert not (tmp_path / "c").exists()
+
+
+def test_a_missing_numba_exits_2_naming_the_extra(tmp_path, capsys, monkeypatch):
+    from regolith_ref import backends
+
+    monkeypatch.setattr(backends.importlib.util, "find_spec", lambda name: None)
+    scene = tmp_path / "s.toml"
+    scene.write_text((ROOT / "scenes" / "fig11a.toml").read_text().replace("cells = 1024", "cells = 64\nbackend = \"numba\""))
+    assert main(["run", str(scene), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and 'numerics.backend = \'numba\' needs the optional dependency numba: pip install ".[fast]"' in err
+    assert not (tmp_path / "out").exists()
