@@ -27,6 +27,12 @@ LEVEL = 64 * np.finfo(float).eps  # ``balanced._level``: a difference of C at th
 
 
 @numba.njit(**JIT)
+def _right(j, n):
+    """j + 1 on the periodic grid (without an integer division)."""
+    return j + 1 if j + 1 < n else 0
+
+
+@numba.njit(**JIT)
 def _clip(x, lo, hi):
     """numpy.clip on scalars: max with lo, then min with hi, NaN propagated."""
     y = x if x != x or x > lo else lo
@@ -49,7 +55,7 @@ def _slopes(q, limiter, theta, out):
     n = q.shape[0]
     for j in range(n):
         back = q[j] - q[j - 1]
-        fore = q[(j + 1) % n] - q[j]
+        fore = q[_right(j, n)] - q[j]
         if limiter == 2:
             out[j] = 0.5 * (back + fore)
         elif limiter == 0 and theta == 1.0:
@@ -70,7 +76,7 @@ def _stretching(u, m, cell, face):
     """``kt.stretching``: Δν ∂ū₂/∂ν of the moving layer at every cell and face."""
     n = u.shape[0]
     for j in range(n):  # cell: the one-sided differences with moving neighbours
-        jr = (j + 1) % n
+        jr = _right(j, n)
         fore = u[jr] - u[j] if m[j] != 0.0 and m[jr] != 0.0 else 0.0
         cell[j] = fore
     last = cell[n - 1]
@@ -78,7 +84,7 @@ def _stretching(u, m, cell, face):
         cell[j] = cell[j] + cell[j - 1]
     cell[0] = cell[0] + last
     for j in range(n):
-        jr = (j + 1) % n
+        jr = _right(j, n)
         if m[j] != 0.0 and m[jr] != 0.0:
             face[j] = u[jr] - u[j]
         elif m[j] != 0.0:
@@ -149,7 +155,7 @@ def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows,
         _slopes(u if velocity else mb, limiter, theta, slope2)
         w2 = u if velocity else mb
         for j in range(n):
-            jr = (j + 1) % n
+            jr = _right(j, n)
             half_j, half_r = 0.5 * slope1[j], 0.5 * slope1[jr]
             q1_l[j], q1_r[j] = q1b[j] + half_j, q1b[jr] - half_r
             half_j, half_r = 0.5 * slope2[j], 0.5 * slope2[jr]
@@ -176,7 +182,7 @@ def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows,
                 eq_minus[j] = minus if use[j] else q1b[j] - 0.5 * slope1[j]
                 excess[j] = _maximum(ratio, 1.0) if use[j] else 1.0
             for j in range(n):
-                q1_l[j], q1_r[j] = _maximum(eq_plus[j], 0.0), _maximum(eq_minus[(j + 1) % n], 0.0)
+                q1_l[j], q1_r[j] = _maximum(eq_plus[j], 0.0), _maximum(eq_minus[_right(j, n)], 0.0)
         if mixture:
             q3b = q3[b]
             for j in range(n):
@@ -185,7 +191,7 @@ def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows,
             _face_fractions(phi, d_phi, q1_l, q1_r, phi_minus, phi_plus)
         speed = -np.inf
         for j in range(n):
-            jr = (j + 1) % n
+            jr = _right(j, n)
             rest_l, rest_r = mb[j] == 0.0, mb[jr] == 0.0
             ml, mr = m_l[j], m_r[j]
             if limiter == 2 and rest_l and rest_r:

@@ -8,6 +8,7 @@ specialised to its physics switches (``kernels_numba.SPECIALISED``): Coriolis of
 curvature off, pressure off each drop their terms' operations.
 """
 
+import numba
 import numpy as np
 
 from regolith_ref._generated import kernels_numba
@@ -16,7 +17,7 @@ from regolith_ref.kt import Tendencies
 from regolith_ref.stepper import Stepper
 from regolith_ref.timestepping import ssp_stages, stage_time
 
-EMPTY = np.empty((0, 0))
+EMPTY, EMPTY3 = np.empty((0, 0)), np.empty((0, 0, 0))
 
 
 class NumbaStepper(Stepper):
@@ -38,6 +39,18 @@ class NumbaStepper(Stepper):
         limiter, theta, variables = self.numerics
         self.flags = (numba_kt.LIMITERS[limiter], float(theta), variables == "velocity", bool(grid.k_varies))
         self.groups = self._specialised_groups()
+        self.entry_points = {}
+
+    def _call(self, key, dispatcher, *args):
+        """``dispatcher(*args)``, after the first call through the compiled entry point of these
+        arguments' types: a stepper's calls keep their types, and resolving them again (the
+        kernels passed as arguments most of all) costs more than a small grid's whole operator."""
+        entry = self.entry_points.get(key)
+        if entry is None:
+            dispatcher(*args)
+            self.entry_points[key] = dispatcher.overloads[tuple(numba.typeof(a) for a in args)].entry_point
+            return
+        entry(*args)
 
     def _specialised_groups(self):
         """The scenes grouped by the switches their grid turns off, with the kernels for each."""
@@ -61,25 +74,31 @@ class NumbaStepper(Stepper):
         return self.operator(state, slice(None), self.grid, state.q1, state.m, state.q3, state.t)
 
     def operator(self, state, rows, grid, q1, m, q3, t):
-        source = np.empty((0, 0, 0))
+        source = EMPTY3
         if self.source is not None:
             parts = zip(*(self._source_terms(grid.nu, float(tb), rows) for tb in t))
             source = np.ascontiguousarray(np.stack([np.asarray(x, float).reshape(q1.shape) for x in parts]))
-        q1, m = np.ascontiguousarray(q1), np.ascontiguousarray(m)
         mixture = q3 is not None
         out = np.empty((6 if mixture else 5,) + q1.shape)
         speed = np.empty(q1.shape[0])
-        eta = np.zeros(q1.shape[0]) if state.eta is None else np.ascontiguousarray(state.eta[:, 0])
-        for kernels, group in self.groups:
-            numba_kt.tendencies(*kernels, group, q1, m, np.ascontiguousarray(q3) if mixture else EMPTY, eta,
-                                self.cell, self.face, self.g, self.eq, self.constants, np.ascontiguousarray(state.q1_tol[:, 0]),
-                                grid.dnu, *self.flags, source, out, speed)
+        eta, q1_tol = self._per_scene(state)
+        q1, m, q3 = np.ascontiguousarray(q1), np.ascontiguousarray(m), np.ascontiguousarray(q3) if mixture else EMPTY
+        for i, (kernels, group) in enumerate(self.groups):
+            self._call(("tendencies", i), numba_kt.tendencies, *kernels, group, q1, m, q3, eta, self.cell, self.face,
+                       self.g, self.eq, self.constants, q1_tol, grid.dnu, *self.flags, source, out, speed)
         return Tendencies(L1=out[0], R=out[1], friction=out[2], speed=speed[:, None], u=out[3], psi=out[4],
                           L3=out[5] if mixture else None)
 
+    def _per_scene(self, state):
+        """(η, q₁,tol) of the state's scenes as rows, made once per state (t = 0 fixes them)."""
+        if getattr(self, "_per_scene_of", None) is not state:
+            eta = np.zeros(len(state.t)) if state.eta is None else np.ascontiguousarray(state.eta[:, 0])
+            self._per_scene_of, self._per_scene_rows = state, (eta, np.ascontiguousarray(state.q1_tol[:, 0]))
+        return self._per_scene_rows
+
     def _stages(self, state, tend, tau):
         start = (state.q1, state.m, state.q3)
-        t, dry = state.t, np.ascontiguousarray(state.q1_tol[:, 0])
+        t, dry = state.t, self._per_scene(state)[1]
 
         def operator(stage_state, i):
             tend_i = self.operator(state, slice(None), self.grid, *stage_state, t + tau * stage_time(self.weights, i))
@@ -90,7 +109,7 @@ class NumbaStepper(Stepper):
             mixture = q3 is not None
             out_q1, out_m = np.empty_like(q1), np.empty_like(m)
             out_q3 = np.empty_like(q3) if mixture else EMPTY
-            numba_kt.stage(a, q1_0, m_0, q3_0 if mixture else EMPTY, q1, m, q3 if mixture else EMPTY, tend.L1,
+            self._call("stage", numba_kt.stage, a, q1_0, m_0, q3_0 if mixture else EMPTY, q1, m, q3 if mixture else EMPTY, tend.L1,
                            tend.R, tend.friction, tend.L3 if mixture else EMPTY, tau, dry, out_q1, out_m, out_q3)
             if self.source is not None:
                 self._refuse_drained(state, slice(None), out_q1, tau)
