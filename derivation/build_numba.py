@@ -124,6 +124,19 @@ def _scalar_body(function, zeros):
         statements = kept
 
 
+def _switched(name, arguments, chosen):
+    """``<name>_switched(variant, ...)``: the kernel specialised to the switches off numbered
+    ``variant`` (their index in ``COMBINATIONS``), by a branch the compiled loop hoists or predicts."""
+    lines = [DECORATOR, f"def {name}_switched(variant, {arguments}):",
+             f'    """``{name}`` specialised to the switches off of COMBINATIONS[variant]."""']
+    distinct = list(dict.fromkeys(chosen))
+    for function in distinct[:-1]:
+        cases = " or ".join(f"variant == {i}" for i, c in enumerate(chosen) if c == function)
+        lines += [f"    if {cases}:", f"        return {function}({arguments})"]
+    lines.append(f"    return {distinct[-1]}({arguments})")
+    return "\n".join(lines) + "\n"
+
+
 def variant_name(name, off):
     """The name of kernel ``name`` with the switches ``off`` off."""
     return name if not off else f"{name}_no_{'_'.join(off)}"
@@ -157,11 +170,12 @@ def render_module():
             entries.append(f"{off!r}: {bodies[body]}")
         if len(bodies) > 1:
             table.append(f'    "{function.name}": {{' + ", ".join(entries) + "},")
+            functions.append(_switched(function.name, arguments, [entry.split(": ")[1] for entry in entries]))
     names = [f.split("def ", 1)[1].split("(", 1)[0] for f in functions]
-    quoted = ", ".join(f'"{n}"' for n in names + ["SPECIALISED"])
+    quoted = ", ".join(f'"{n}"' for n in names + ["SPECIALISED", "COMBINATIONS"])
     sources = ", ".join(f"derivation/{n}.py" for n in (NOTEBOOK, *EXTRAS))
     return (HEADER.format(notebook=NOTEBOOK) + f'"""Kernels derived in {sources}, compiled: one face side or '
             'one cell per call (derivation/build_numba.py)."""\n\nimport math\n\nimport numba\n'
             + f"\n__all__ = [{quoted}]\n" + PRELUDE + "\n\n" + "\n\n".join(functions)
             + "\n\n# kernel → the switches off (in SWITCHES' order) → the kernel specialised to them\nSPECIALISED = {\n"
-            + "\n".join(table) + "\n}\n")
+            + "\n".join(table) + "\n}\n# the numbering of ``<kernel>_switched(variant, ...)``\nCOMBINATIONS = " + repr(tuple(combos)) + "\n")

@@ -6,7 +6,7 @@ import math
 
 import numba
 
-__all__ = ["momentum_tendency", "momentum_tendency_no_coriolis", "cell_velocity", "face_state", "face_state_no_coriolis", "face_state_no_curvature", "face_state_no_pressure", "face_state_no_coriolis_curvature", "face_state_no_coriolis_pressure", "cell_terms", "cell_terms_no_coriolis", "cell_terms_no_curvature", "cell_terms_no_pressure", "cell_terms_no_coriolis_curvature", "cell_terms_no_coriolis_pressure", "flux_pressure_m", "flux_pressure_m_no_pressure", "momentum_from_velocity", "small_flux", "big_speed_factor", "mass_from_depth", "depth_from_mass", "equipotential_depth_parts", "equipotential_constant", "SPECIALISED"]
+__all__ = ["momentum_tendency", "momentum_tendency_no_coriolis", "momentum_tendency_switched", "cell_velocity", "face_state", "face_state_no_coriolis", "face_state_no_curvature", "face_state_no_pressure", "face_state_no_coriolis_curvature", "face_state_no_coriolis_pressure", "face_state_switched", "cell_terms", "cell_terms_no_coriolis", "cell_terms_no_curvature", "cell_terms_no_pressure", "cell_terms_no_coriolis_curvature", "cell_terms_no_coriolis_pressure", "cell_terms_switched", "flux_pressure_m", "flux_pressure_m_no_pressure", "flux_pressure_m_switched", "momentum_from_velocity", "small_flux", "big_speed_factor", "mass_from_depth", "depth_from_mass", "equipotential_depth_parts", "equipotential_constant", "SPECIALISED", "COMBINATIONS"]
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -34,6 +34,14 @@ def momentum_tendency_no_coriolis(L1, L2, q1, epsilon, omega):
     """``momentum_tendency`` with coriolis off: omega = 0 folded."""
     R = L2
     return R
+
+
+@numba.njit(cache=True, error_model="numpy")
+def momentum_tendency_switched(variant, L1, L2, q1, epsilon, omega):
+    """``momentum_tendency`` specialised to the switches off of COMBINATIONS[variant]."""
+    if variant == 0 or variant == 2 or variant == 3 or variant == 6:
+        return momentum_tendency(L1, L2, q1, epsilon, omega)
+    return momentum_tendency_no_coriolis(L1, L2, q1, epsilon, omega)
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -221,6 +229,22 @@ def face_state_no_coriolis_pressure(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsi
 
 
 @numba.njit(cache=True, error_model="numpy")
+def face_state_switched(variant, q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol):
+    """``face_state`` specialised to the switches off of COMBINATIONS[variant]."""
+    if variant == 0:
+        return face_state(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol)
+    if variant == 1:
+        return face_state_no_coriolis(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol)
+    if variant == 2:
+        return face_state_no_curvature(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol)
+    if variant == 3 or variant == 6:
+        return face_state_no_pressure(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol)
+    if variant == 4:
+        return face_state_no_coriolis_curvature(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol)
+    return face_state_no_coriolis_pressure(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol)
+
+
+@numba.njit(cache=True, error_model="numpy")
 def cell_terms(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta):
     """In a cell (q₁, m, v = √g ū₂), with the ``cell_coefficients``: ψ (2.33b), the sources of (4.3) but friction (gravity, curvature × c_curv, pressure × c_curv c_pres) and the friction bound q₁|min(ψ, 0)| tan δ."""
     q1sq = q1 * q1
@@ -301,6 +325,22 @@ def cell_terms_no_coriolis_pressure(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_
 
 
 @numba.njit(cache=True, error_model="numpy")
+def cell_terms_switched(variant, q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta):
+    """``cell_terms`` specialised to the switches off of COMBINATIONS[variant]."""
+    if variant == 0:
+        return cell_terms(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta)
+    if variant == 1:
+        return cell_terms_no_coriolis(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta)
+    if variant == 2 or variant == 6:
+        return cell_terms_no_curvature(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta)
+    if variant == 3:
+        return cell_terms_no_pressure(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta)
+    if variant == 4 or variant == 7:
+        return cell_terms_no_coriolis_curvature(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta)
+    return cell_terms_no_coriolis_pressure(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta)
+
+
+@numba.njit(cache=True, error_model="numpy")
 def flux_pressure_m(q1, g, psi, epsilon, k):
     """Pressure part of the momentum flux of (4.3), −εkψq₁²/(2g): the centre pressures of the yield test."""
     return -1 / 2 * epsilon * k * psi * (q1 * q1) / g
@@ -310,6 +350,14 @@ def flux_pressure_m(q1, g, psi, epsilon, k):
 def flux_pressure_m_no_pressure(q1, g, psi, epsilon, k):
     """``flux_pressure_m`` with pressure off: k = 0 folded."""
     return 0.0
+
+
+@numba.njit(cache=True, error_model="numpy")
+def flux_pressure_m_switched(variant, q1, g, psi, epsilon, k):
+    """``flux_pressure_m`` specialised to the switches off of COMBINATIONS[variant]."""
+    if variant == 0 or variant == 1 or variant == 2 or variant == 4:
+        return flux_pressure_m(q1, g, psi, epsilon, k)
+    return flux_pressure_m_no_pressure(q1, g, psi, epsilon, k)
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -361,3 +409,5 @@ SPECIALISED = {
     "cell_terms": {(): cell_terms, ('coriolis',): cell_terms_no_coriolis, ('curvature',): cell_terms_no_curvature, ('pressure',): cell_terms_no_pressure, ('coriolis', 'curvature'): cell_terms_no_coriolis_curvature, ('coriolis', 'pressure'): cell_terms_no_coriolis_pressure, ('curvature', 'pressure'): cell_terms_no_curvature, ('coriolis', 'curvature', 'pressure'): cell_terms_no_coriolis_curvature},
     "flux_pressure_m": {(): flux_pressure_m, ('coriolis',): flux_pressure_m, ('curvature',): flux_pressure_m, ('pressure',): flux_pressure_m_no_pressure, ('coriolis', 'curvature'): flux_pressure_m, ('coriolis', 'pressure'): flux_pressure_m_no_pressure, ('curvature', 'pressure'): flux_pressure_m_no_pressure, ('coriolis', 'curvature', 'pressure'): flux_pressure_m_no_pressure},
 }
+# the numbering of ``<kernel>_switched(variant, ...)``
+COMBINATIONS = ((), ('coriolis',), ('curvature',), ('pressure',), ('coriolis', 'curvature'), ('coriolis', 'pressure'), ('curvature', 'pressure'), ('coriolis', 'curvature', 'pressure'))

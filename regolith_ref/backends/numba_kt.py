@@ -19,6 +19,10 @@ import numpy as np
 from regolith_ref._generated.kernels_numba import (_maximum, _minimum, big_speed_factor, cell_velocity, depth_from_mass,
                                                    equipotential_constant, equipotential_depth_parts, mass_from_depth,
                                                    momentum_from_velocity, small_flux)
+from regolith_ref._generated.kernels_numba import cell_terms_switched as cell_terms
+from regolith_ref._generated.kernels_numba import face_state_switched as face_state
+from regolith_ref._generated.kernels_numba import flux_pressure_m_switched as flux_pressure_m
+from regolith_ref._generated.kernels_numba import momentum_tendency_switched as momentum_tendency
 from regolith_ref.balanced import EXCESS_MAX
 
 JIT = dict(cache=True, error_model="numpy")
@@ -120,13 +124,17 @@ def _species(phi_f, q1_f, f1, v_f, inv_g, eta):
 
 
 @numba.njit(**JIT)
-def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows, q1, m, q3, eta, cell, face, g, eq,
-               constants, q1_tol, dnu, limiter, theta, velocity, k_varies, source, out, out_speed):
-    """``kt.tendencies`` of the scenes ``rows``: writes (L₁, R, f, ū₂, ψ, L₃) into ``out`` (6, B, N)
-    and the largest local speed into ``out_speed`` (B,). ``cell`` = (1/√g, α/g², √g b₁, √g b₂,
-    c_β, c_βp), ``face`` = (1/g, α/g², √g b₁, c_p, √g, g) at faces, ``eq`` = (W, W at faces, P)
-    of the well-balanced option, ``constants`` = (ε, ω, tan δ, k_act, k_pass) per scene; ``q3``,
-    ``eq``, ``source`` of zero rows where there are none."""
+def tendencies(variant, rows, q1, m, q3, source, grid, numerics, out, out_speed):
+    """``kt.tendencies`` of the scenes ``rows``, with the kernels specialised to the switches off
+    numbered ``variant`` (``kernels_numba.COMBINATIONS``): writes (L₁, R, f, ū₂, ψ, L₃)
+    into ``out`` (6, B, N) and the largest local speed into ``out_speed`` (B,). ``grid`` = (cell,
+    face, g, eq, constants, q1_tol, eta): ``cell`` = (1/√g, α/g², √g b₁, √g b₂, c_β, c_βp),
+    ``face`` = (1/g, α/g², √g b₁, c_p, √g, g) at faces, ``eq`` = (W, W at faces, P) of the
+    well-balanced option, ``constants`` = (ε, ω, tan δ, k_act, k_pass) per scene; ``numerics`` =
+    (Δν, limiter, θ, velocity variables, k varies); ``q3``, ``eq``, ``source`` of zero rows where
+    there are none."""
+    cell, face, g, eq, constants, q1_tol, eta = grid
+    dnu, limiter, theta, velocity, k_varies = numerics
     n = q1.shape[1]
     mixture = q3.shape[0] > 0
     equilibrium = eq.shape[0] > 0
@@ -148,7 +156,7 @@ def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows,
             _stretching(u, mb, du_cell, du_face)
         for j in range(n):
             k_cell[j] = _earth_pressure(k_active, k_passive, du_cell[j]) if k_varies else k_active
-            psi[j], S[j], friction[j] = cell_terms(q1b[j], mb[j], v[j], cell[1, b, j], cell[2, b, j], cell[3, b, j],
+            psi[j], S[j], friction[j] = cell_terms(variant, q1b[j], mb[j], v[j], cell[1, b, j], cell[2, b, j], cell[3, b, j],
                                                    cell[4, b, j], cell[5, b, j], eps, omega, k_cell[j], tan_delta)
         # reconstruction (``kt._reconstruct``): q₁ and m, or q₁ and ū₂ (TVD in the face velocity)
         _slopes(q1b, limiter, theta, slope1)
@@ -198,8 +206,8 @@ def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows,
                 ml, mr = 0.0, 0.0
             k_face = _earth_pressure(k_active, k_passive, du_face[j]) if k_varies else k_active
             fc = (face[0, b, j], face[1, b, j], face[2, b, j], face[3, b, j])
-            v_l, ml, f1_l, f2_l, p_l, a_l = face_state(q1_l[j], ml, fc[0], fc[1], fc[2], fc[3], eps, omega, k_face, tol)
-            v_r, mr, f1_r, f2_r, p_r, a_r = face_state(q1_r[j], mr, fc[0], fc[1], fc[2], fc[3], eps, omega, k_face, tol)
+            v_l, ml, f1_l, f2_l, p_l, a_l = face_state(variant, q1_l[j], ml, fc[0], fc[1], fc[2], fc[3], eps, omega, k_face, tol)
+            v_r, mr, f1_r, f2_r, p_r, a_r = face_state(variant, q1_r[j], mr, fc[0], fc[1], fc[2], fc[3], eps, omega, k_face, tol)
             a = _maximum(a_l, a_r)
             q3_l, f3_l, s_l, q3_r, f3_r, s_r = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
             if mixture:
@@ -227,8 +235,8 @@ def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows,
                     closed = (use[j] and use[jr] and abs(C[jr] - C[j]) <= LEVEL * abs(C[j])) or (use[j] and dry_r) \
                         or (dry_l and use[jr])
                 if not closed:
-                    pl = flux_pressure_m(0.0 if dry_l else q1b[j], g[b, j], psi[j], eps, k_cell[j])
-                    pr = flux_pressure_m(0.0 if dry_r else q1b[jr], g[b, jr], psi[jr], eps, k_cell[jr])
+                    pl = flux_pressure_m(variant, 0.0 if dry_l else q1b[j], g[b, j], psi[j], eps, k_cell[j])
+                    pr = flux_pressure_m(variant, 0.0 if dry_r else q1b[jr], g[b, jr], psi[jr], eps, k_cell[jr])
                     drive = (pl - pr) / dnu + 0.5 * ((0.0 if dry_l else S[j]) + (0.0 if dry_r else S[jr]))
                     bound = 0.5 * ((0.0 if dry_l else friction[j]) + (0.0 if dry_r else friction[jr]))
                     closed = abs(drive) <= bound
@@ -251,11 +259,11 @@ def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows,
             if equilibrium and use[j]:  # ``balanced.source_at_rest``: the cell's own equilibrium pressures
                 q1_plus = mass_from_depth(equipotential_depth_parts(C[j], eq[1, b, j], eq[2, b, j]), face[5, b, j])
                 q1_minus = mass_from_depth(equipotential_depth_parts(C[j], eq[1, b, j - 1], eq[2, b, j]), face[5, b, j - 1])
-                p_plus = face_state(_maximum(q1_plus, 0.0), 0.0, face[0, b, j], face[1, b, j], face[2, b, j],
+                p_plus = face_state(variant, _maximum(q1_plus, 0.0), 0.0, face[0, b, j], face[1, b, j], face[2, b, j],
                                     face[3, b, j], eps, omega, 1.0, tol)[4]
-                p_minus = face_state(_maximum(q1_minus, 0.0), 0.0, face[0, b, j - 1], face[1, b, j - 1],
+                p_minus = face_state(variant, _maximum(q1_minus, 0.0), 0.0, face[0, b, j - 1], face[1, b, j - 1],
                                      face[2, b, j - 1], face[3, b, j - 1], eps, omega, 1.0, tol)[4]
-                s_rest = cell_terms(q1b[j], 0.0, 0.0, cell[1, b, j], cell[2, b, j], cell[3, b, j], cell[4, b, j],
+                s_rest = cell_terms(variant, q1b[j], 0.0, 0.0, cell[1, b, j], cell[2, b, j], cell[3, b, j], cell[4, b, j],
                                     cell[5, b, j], eps, omega, 1.0, tan_delta)[1]
                 s = (s - s_rest) + (p_plus - p_minus) / dnu
             l2 = (H2_in[j - 1] - H2_out[j]) / dnu + s
@@ -263,7 +271,7 @@ def tendencies(face_state, cell_terms, momentum_tendency, flux_pressure_m, rows,
                 l1 = l1 + source[0, b, j]
                 l2 = l2 + source[1, b, j]
             L1[j] = l1
-            R[j] = momentum_tendency(l1, l2, q1b[j], eps, omega)
+            R[j] = momentum_tendency(variant, l1, l2, q1b[j], eps, omega)
             if mixture:
                 l3 = (H3[j - 1] - H3[j]) / dnu
                 if source.shape[0] > 2:

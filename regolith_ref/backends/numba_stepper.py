@@ -65,10 +65,7 @@ class NumbaStepper(Stepper):
             if grid.k_active[b, 0] == 0.0 and grid.k_passive[b, 0] == 0.0 and not self.cell[5, b].any():
                 off.append("pressure")
             groups.setdefault(tuple(off), []).append(b)
-        specialised = kernels_numba.SPECIALISED
-        return [(tuple(specialised[name][off] for name in ("face_state", "cell_terms", "momentum_tendency",
-                                                             "flux_pressure_m")), np.array(rows, np.int64))
-                for off, rows in sorted(groups.items())]
+        return [(off, kernels_numba.COMBINATIONS.index(off), np.array(rows, np.int64)) for off, rows in sorted(groups.items())]
 
     def tendencies(self, state):
         return self.operator(state, slice(None), self.grid, state.q1, state.m, state.q3, state.t)
@@ -83,9 +80,11 @@ class NumbaStepper(Stepper):
         speed = np.empty(q1.shape[0])
         eta, q1_tol = self._per_scene(state)
         q1, m, q3 = np.ascontiguousarray(q1), np.ascontiguousarray(m), np.ascontiguousarray(q3) if mixture else EMPTY
-        for i, (kernels, group) in enumerate(self.groups):
-            self._call(("tendencies", i), numba_kt.tendencies, *kernels, group, q1, m, q3, eta, self.cell, self.face,
-                       self.g, self.eq, self.constants, q1_tol, grid.dnu, *self.flags, source, out, speed)
+        grid_arrays = (self.cell, self.face, self.g, self.eq, self.constants, q1_tol, eta)
+        numerics = (float(grid.dnu), *self.flags)
+        for off, variant, group in self.groups:
+            self._call(("tendencies", off), numba_kt.tendencies, variant, group, q1, m, q3, source, grid_arrays, numerics,
+                       out, speed)
         return Tendencies(L1=out[0], R=out[1], friction=out[2], speed=speed[:, None], u=out[3], psi=out[4],
                           L3=out[5] if mixture else None)
 

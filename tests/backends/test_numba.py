@@ -100,13 +100,24 @@ def test_the_backend_is_the_compiled_one():
 
 
 def test_the_specialised_kernels_are_the_ones_the_switches_allow():
-    from regolith_ref._generated import kernels_numba
-
+    """Each row takes the operator specialised to what its grid switches off (ω = 0 like Coriolis off)."""
     stepper = runner([FIG11A.replace(backend="numba"), FIG11A.replace(backend="numba", coriolis=False),
                       FIG11A.replace(backend="numba", omega=0.0, pressure=False)]).stepper
-    chosen = {tuple(rows): kernels[0] for kernels, rows in stepper.groups}
-    assert chosen == {(0,): kernels_numba.face_state, (1,): kernels_numba.face_state_no_coriolis,
-                      (2,): kernels_numba.face_state_no_coriolis_pressure}
+    assert {tuple(rows): off for off, _, rows in stepper.groups} == {(0,): (), (1,): ("coriolis",),
+                                                                    (2,): ("coriolis", "pressure")}
+
+
+def test_a_switched_kernel_is_the_one_specialised_to_its_variant():
+    from regolith_ref._generated import kernels_numba as kn
+
+    rng = np.random.default_rng(3)
+    for name in kn.SPECIALISED:
+        switched = getattr(kn, f"{name}_switched")
+        arity = switched.py_func.__code__.co_argcount - 1
+        for _ in range(20):
+            args = tuple(rng.uniform(0.1, 2.0, arity))
+            for variant, off in enumerate(kn.COMBINATIONS):
+                assert switched(variant, *args) == kn.SPECIALISED[name][off](*args), (name, off)
 
 
 def test_a_bad_backend_names_the_key():
