@@ -55,6 +55,28 @@ def cell_step(backend, cells, batch, repeats, t_end=2.0, **changes):
     return {"us_per_cell_step": 1e6 * best / (cells * steps), "steps": int(results[0].summary["steps"])}
 
 
+def breakdown(cells, repeats):
+    """Where a compiled step's time goes, at N = ``cells``: the operator's CPU time per cell in a
+    batch of 64 (the work), and per call for one scene (the work plus a call's fixed cost)."""
+    from regolith_ref.solver import runner
+
+    base = Scene.from_toml(ROOT / "scenes" / "fig11a.toml").replace(cells=cells, output_times=(), backend="numba")
+    out = {}
+    for batch in (64, 1):
+        stepper, state = (lambda c: (c.stepper, c.state))(runner([base.replace(omega=base.omega + 1e-4 * i)
+                                                                    for i in range(batch)]))
+        calls = max(10, 20000 // batch)
+        best = np.inf
+        for _ in range(repeats):
+            cpu = time.process_time()
+            for _ in range(calls):
+                stepper.tendencies(state)
+            best = min(best, (time.process_time() - cpu) / calls)
+        out[f"operator_us_per_call_batch_{batch}"] = 1e6 * best
+        out[f"operator_ns_per_cell_batch_{batch}"] = 1e9 * best / (batch * cells)
+    return out
+
+
 def startup(backend, cache):
     """Seconds from a fresh interpreter's import of regolith_ref to the end of a tiny run (the
     interpreter's own start-up excluded), with the Numba cache in ``cache``."""
@@ -97,6 +119,8 @@ def main(argv=None):
             row = {"backend": backend, "case": name, "batch": 16, **cell_step(backend, cells, 16, repeats, **changes)}
             doc["switches"].append(row)
             print(row, file=sys.stderr, flush=True)
+    doc["breakdown"] = breakdown(cells, repeats)
+    print(doc["breakdown"], file=sys.stderr, flush=True)
     with tempfile.TemporaryDirectory() as cache:
         doc["startup"] = {"numpy": startup("numpy", cache), "numba_cold": startup("numba", cache),
                           "numba_warm": startup("numba", cache)}

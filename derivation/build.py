@@ -176,9 +176,11 @@ def build(root=None):
             path = target / f"{notebook}.py"
             path.write_text(render_module(notebook))
             written.append(path)
-        if folder == PACKAGE_DIR:  # the compiled backend's variant of the solver's kernels
+        if folder == PACKAGE_DIR:  # the solver's kernels specialised to the switches, and compiled
             from derivation import build_numba
 
+            kernels = target / f"{build_numba.NOTEBOOK}.py"
+            kernels.write_text(build_numba.specialise_numpy(kernels.read_text()))
             path = target / f"{build_numba.MODULE}.py"
             path.write_text(build_numba.render_module())
             written.append(path)

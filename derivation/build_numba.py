@@ -60,10 +60,10 @@ def _is_zero(node):
 
 
 class _Scalar(ast.NodeTransformer):
-    """NumPy calls to scalar calls, x**2 to x*x, and the names in ``zeros`` folded away."""
+    """The names in ``zeros`` folded away, and (``scalar``) NumPy calls to scalar calls, x**2 to x*x."""
 
-    def __init__(self, zeros):
-        self.zeros = set(zeros)
+    def __init__(self, zeros, scalar=True):
+        self.zeros, self.scalar = set(zeros), scalar
 
     def visit_Name(self, node):
         return ast.Constant(0.0) if node.id in self.zeros else node
@@ -73,11 +73,11 @@ class _Scalar(ast.NodeTransformer):
         name = ast.unparse(node.func)
         if name == "abs" and _is_zero(node.args[0]):
             return node.args[0]
-        if name in CALLS:
+        if name == "numpy.sqrt" and _is_zero(node.args[0]):
+            return node.args[0]
+        if self.scalar and name in CALLS:
             node.func = ast.parse(CALLS[name], mode="eval").body
-            if name == "numpy.sqrt" and _is_zero(node.args[0]):
-                return node.args[0]
-        assert not ast.unparse(node.func).startswith("numpy."), ast.unparse(node)
+        assert not (self.scalar and ast.unparse(node.func).startswith("numpy.")), ast.unparse(node)
         return node
 
     def visit_UnaryOp(self, node):
@@ -87,7 +87,7 @@ class _Scalar(ast.NodeTransformer):
     def visit_BinOp(self, node):
         self.generic_visit(node)
         left, right, op = node.left, node.right, node.op
-        if isinstance(op, ast.Pow) and isinstance(right, ast.Constant) and right.value == 2:
+        if self.scalar and isinstance(op, ast.Pow) and isinstance(right, ast.Constant) and right.value == 2:
             assert isinstance(left, ast.Name), ast.unparse(node)
             return ast.BinOp(left, ast.Mult(), ast.Name(left.id, ast.Load()))
         if isinstance(op, ast.Mult) and (_is_zero(left) or _is_zero(right)):
@@ -103,10 +103,10 @@ class _Scalar(ast.NodeTransformer):
         return node
 
 
-def _scalar_body(function, zeros):
-    """The statements of ``function`` (a NumPy kernel's FunctionDef) as a scalar kernel's, with
-    the arguments ``zeros`` folded."""
-    transformer = _Scalar(zeros)
+def _folded(function, zeros, scalar=True):
+    """The statements of ``function`` (a NumPy kernel's FunctionDef) with the arguments ``zeros``
+    folded and the steps nothing reads dropped; ``scalar``: as a scalar kernel's."""
+    transformer = _Scalar(zeros, scalar)
     statements = []
     for statement in function.body[1:]:
         if isinstance(statement, ast.Delete):
@@ -120,20 +120,88 @@ def _scalar_body(function, zeros):
         read = {n.id for s in statements for n in ast.walk(s) if isinstance(n, ast.Name) and isinstance(n.ctx, ast.Load)}
         kept = [s for s in statements if not isinstance(s, ast.Assign) or s.targets[0].id in read]
         if len(kept) == len(statements):
-            return "\n".join(ast.unparse(ast.fix_missing_locations(s)) for s in statements)
+            return statements
         statements = kept
 
 
-def _switched(name, arguments, chosen):
+def _scalar_body(function, zeros):
+    """``function`` as a scalar Numba kernel's statements, with the arguments ``zeros`` folded."""
+    return "\n".join(ast.unparse(ast.fix_missing_locations(s)) for s in _folded(function, zeros))
+
+
+def _numpy_body(function, zeros):
+    """``function`` with the arguments ``zeros`` folded, still NumPy: a result that is zero now is
+    an array of zeros shaped like the first argument, and each temporary is deleted after its last
+    use, as the build writes the full kernels."""
+    statements = _folded(function, zeros, scalar=False)
+    like = function.args.args[0].arg
+    zero = ast.parse(f"numpy.zeros_like({like})", mode="eval").body
+    result = statements[-1]
+    if isinstance(result.value, ast.Tuple):
+        result.value.elts = [zero if _is_zero(e) else e for e in result.value.elts]
+    elif _is_zero(result.value):
+        result.value = zero
+    returned = {n.id for n in ast.walk(result) if isinstance(n, ast.Name)}
+    assigned = [s.targets[0].id for s in statements if isinstance(s, ast.Assign)]
+    last = {}
+    for i, statement in enumerate(statements[:-1]):
+        for node in ast.walk(statement.value):
+            if isinstance(node, ast.Name) and node.id in assigned:
+                last[node.id] = i
+    lines = []
+    for i, statement in enumerate(statements):
+        lines.append(ast.unparse(ast.fix_missing_locations(statement)))
+        dead = sorted(name for name, j in last.items() if j == i and name not in returned)
+        if dead:
+            lines.append(f"del {', '.join(dead)}")
+    return "\n".join(lines)
+
+
+def specialise_numpy(text):
+    """The NumPy kernels module ``text`` with each kernel the switches change also specialised,
+    and ``SPECIALISED``/``COMBINATIONS`` as in the compiled module: what ``kt`` picks for a batch
+    whose every scene has those terms off."""
+    tree = ast.parse(text)
+    combos = [off for n in range(len(SWITCHES) + 1) for off in itertools.combinations(SWITCHES, n)]
+    functions, table = [], []
+    for function in (node for node in tree.body if isinstance(node, ast.FunctionDef)):
+        if function.name.endswith("_coefficients"):
+            continue
+        arguments = ", ".join(a.arg for a in function.args.args)
+        full = _numpy_body(function, set())
+        bodies, entries = {full: function.name}, []
+        for off in combos:
+            zeros = {s for switch in off for s in SWITCHES[switch]} & {a.arg for a in function.args.args}
+            body = _numpy_body(function, zeros)
+            if body not in bodies:
+                bodies[body] = variant_name(function.name, off)
+                lines = "\n".join(f"    {line}" for line in body.splitlines())
+                functions.append(f'def {bodies[body]}({arguments}):\n    """``{function.name}`` with '
+                                 f'{", ".join(off)} off: {", ".join(sorted(zeros))} = 0 folded."""\n{lines}\n')
+            entries.append(f"{off!r}: {bodies[body]}")
+        if len(bodies) > 1:
+            table.append(f'    "{function.name}": {{' + ", ".join(entries) + "},")
+    names = [f.split("def ", 1)[1].split("(", 1)[0] for f in functions] + ["SPECIALISED", "COMBINATIONS"]
+    head, all_line, rest = text.partition("\n__all__ = [")
+    exported, _, body = rest.partition("]\n")
+    quoted = exported + "".join(f', "{n}"' for n in names)
+    return (head + "\n__all__ = [" + quoted + "]\n" + body.rstrip("\n") + "\n\n\n" + "\n\n".join(functions)
+            + "\n\n# kernel → the switches off (in derivation/build_numba.py's SWITCHES order) → the kernel specialised to "
+            "them\nSPECIALISED = {\n" + "\n".join(table) + "\n}\nCOMBINATIONS = " + repr(tuple(combos)) + "\n")
+
+
+def _switched(name, arguments, chosen, bodies):
     """``<name>_switched(variant, ...)``: the kernel specialised to the switches off numbered
-    ``variant`` (their index in ``COMBINATIONS``), by a branch the compiled loop hoists or predicts."""
+    ``variant`` (their index in ``COMBINATIONS``), by a branch the compiled loop predicts. The
+    specialised bodies are written into it (``bodies``: function name → body) rather than called,
+    so that a run compiles one function per kernel, not one per variant."""
     lines = [DECORATOR, f"def {name}_switched(variant, {arguments}):",
              f'    """``{name}`` specialised to the switches off of COMBINATIONS[variant]."""']
     distinct = list(dict.fromkeys(chosen))
     for function in distinct[:-1]:
         cases = " or ".join(f"variant == {i}" for i, c in enumerate(chosen) if c == function)
-        lines += [f"    if {cases}:", f"        return {function}({arguments})"]
-    lines.append(f"    return {distinct[-1]}({arguments})")
+        lines += [f"    if {cases}:  # {function}"] + [f"        {line}" for line in bodies[function].splitlines()]
+    lines += [f"    # {distinct[-1]}"] + [f"    {line}" for line in bodies[distinct[-1]].splitlines()]
     return "\n".join(lines) + "\n"
 
 
@@ -170,7 +238,8 @@ def render_module():
             entries.append(f"{off!r}: {bodies[body]}")
         if len(bodies) > 1:
             table.append(f'    "{function.name}": {{' + ", ".join(entries) + "},")
-            functions.append(_switched(function.name, arguments, [entry.split(": ")[1] for entry in entries]))
+            functions.append(_switched(function.name, arguments, [entry.split(": ")[1] for entry in entries],
+                                       {label: body for body, label in bodies.items()}))
     names = [f.split("def ", 1)[1].split("(", 1)[0] for f in functions]
     quoted = ", ".join(f'"{n}"' for n in names + ["SPECIALISED", "COMBINATIONS"])
     sources = ", ".join(f"derivation/{n}.py" for n in (NOTEBOOK, *EXTRAS))

@@ -52,6 +52,9 @@ class Grid:
     sqrt_g_b2: np.ndarray
     c_beta: np.ndarray
     c_beta_p: np.ndarray
+    # The terms every scene of the batch has off, as its coefficients show them (ω = 0 counts as
+    # Coriolis off): the kernels specialised to them (kernels.SPECIALISED) are the ones to call.
+    switched_off: tuple = ()
     eq_W: np.ndarray | None = None  # the equipotential's parts h = C W + P, for variables = "equilibrium"
     eq_W_face: np.ndarray | None = None
     eq_P: np.ndarray | None = None
@@ -79,6 +82,15 @@ def omega_th_sq_seen(body, omega):
     """ω_th² as the grid sees it: exactly ω² where ``at_omega_th`` sets b₂ ≡ 0, so that generated
     kernels taking ω_th² (b₂ ∝ ω_th² − ω²) see the same zero."""
     return omega * omega if at_omega_th(body, omega) else body.omega_th_sq
+
+
+def switched_off(omega_coriolis, alpha_g2_face, alpha_g2, c_beta, c_beta_p, k_active, k_passive):
+    """The terms off in every row of these coefficients (``kernels.COMBINATIONS``' names): Coriolis
+    where ω is 0, curvature where α/g² and the β coefficients are, pressure where k and c_βp are."""
+    off = {"coriolis": not omega_coriolis.any(),
+           "curvature": not (alpha_g2_face.any() or alpha_g2.any() or c_beta.any() or c_beta_p.any()),
+           "pressure": not (k_active.any() or k_passive.any() or c_beta_p.any())}
+    return tuple(name for name, is_off in off.items() if is_off)
 
 
 def build_grid(scenes):
@@ -116,12 +128,14 @@ def build_grid(scenes):
     pressure = column(lambda b, s: 1.0 if s.pressure else 0.0)
     face = kernels.face_coefficients(sqrt_g_face, b1_face, alpha, epsilon)
     cell = kernels.cell_coefficients(sqrt_g, b1, b2, beta, alpha, epsilon, curvature, pressure)
+    omega_coriolis = column(lambda b, s: s.omega if s.coriolis else 0.0)
     return Grid(
+        switched_off=switched_off(omega_coriolis, face[1], cell[1], cell[4], cell[5], k_active, k_passive),
         **equilibrium,
         cells=cells, dnu=dnu, nu=nu, nu_face=nu_face,
         g=rows(lambda b, s: geometry.metric_g(nu, b.mu_e)), sqrt_g=sqrt_g, b2=b2,
         g_face=rows(lambda b, s: geometry.metric_g(nu_face, b.mu_e)), sqrt_g_face=sqrt_g_face, epsilon=epsilon,
-        omega_coriolis=column(lambda b, s: s.omega if s.coriolis else 0.0),
+        omega_coriolis=omega_coriolis,
         tan_delta=column(lambda b, s: math.tan(math.radians(s.delta_deg))),
         k_active=k_active, k_passive=k_passive, k_varies=bool(np.any(k_active != k_passive)),
         shedding=np.array([[s.shedding] for s in scenes]),

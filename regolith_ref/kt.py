@@ -49,6 +49,11 @@ class Tendencies(NamedTuple):
     L3: np.ndarray | None = None  # dq₃/dt of a mixture
 
 
+def _kernel(grid, name):
+    """The generated kernel ``name`` specialised to the terms the batch has off (``Grid.switched_off``)."""
+    return kernels.SPECIALISED[name][grid.switched_off]
+
+
 def _earth_pressure(grid, du):
     """k_act where the flow stretches (∂ū/∂ν ≥ 0), k_pass where it is compressed (2.38)."""
     return np.where(du >= 0.0, grid.k_active, grid.k_passive)
@@ -98,7 +103,7 @@ def _face_drive(q1, psi, S, friction, k, grid, dry):
     edge of the static band, held in its own cell, would be opened by the film just beyond it and
     leak into it without end)."""
     q1, S, friction = (np.where(dry, 0.0, x) for x in (q1, S, friction))
-    p = kernels.flux_pressure_m(q1, grid.g, psi, grid.epsilon, k)
+    p = _kernel(grid, "flux_pressure_m")(q1, grid.g, psi, grid.epsilon, k)
     return (p - ahead(p)) / grid.dnu + 0.5 * (S + ahead(S)), 0.5 * (friction + ahead(friction))
 
 
@@ -124,12 +129,12 @@ def _cell_terms(q1, m, grid, q1_tol):
     stretching is None where k does not depend on it (``Grid.k_varies``)."""
     u, v = kernels.cell_velocity(q1, m, grid.inv_sqrt_g, q1_tol)
     if not grid.k_varies:  # φ = δ (or pressure off): one k per scene, whatever the flow does
-        return u, None, *kernels.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
+        return u, None, *_kernel(grid, "cell_terms")(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
                                             grid.c_beta_p, grid.epsilon, grid.omega_coriolis, grid.k_active,
                                             grid.tan_delta), grid.k_active
     du_cell, du_face = stretching(u, m != 0.0)
     k = _earth_pressure(grid, du_cell)
-    psi, S, friction = kernels.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
+    psi, S, friction = _kernel(grid, "cell_terms")(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
                                           grid.c_beta_p, grid.epsilon, grid.omega_coriolis, k, grid.tan_delta)
     return u, du_face, psi, S, friction, k
 
@@ -179,7 +184,7 @@ def _face_fluxes(q1, m, u, du_face, rest, grid, numerics, q1_tol, q3, eta, cell)
         if limiter == "none":  # a limited slope is 0 beside a resting neighbour: the faces are at rest already
             m_f = np.where(rest & rest_r, 0.0, m_f)
     k_face = grid.k_active if du_face is None else _earth_pressure(grid, du_face)
-    v_f, m_f, f1, f2, p, a_f = kernels.face_state(q1_f, m_f, grid.inv_g_face, grid.alpha_g2_face, grid.sqrt_g_b1_face,
+    v_f, m_f, f1, f2, p, a_f = _kernel(grid, "face_state")(q1_f, m_f, grid.inv_g_face, grid.alpha_g2_face, grid.sqrt_g_b1_face,
                                                   grid.c_p_face, grid.epsilon, grid.omega_coriolis, k_face, q1_tol)
     a = np.maximum(a_f[0], a_f[1])
     sides = [f1, f2]
@@ -223,7 +228,7 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
     if source is not None:
         L1 = L1 + source[0]
         L2 = L2 + source[1]
-    R = kernels.momentum_tendency(L1, L2, q1, grid.epsilon, grid.omega_coriolis)
+    R = _kernel(grid, "momentum_tendency")(L1, L2, q1, grid.epsilon, grid.omega_coriolis)
     L3 = None
     if q3 is not None:
         L3 = (behind(H3) - H3) / grid.dnu

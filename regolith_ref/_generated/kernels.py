@@ -4,7 +4,7 @@
 
 import numpy
 
-__all__ = ["momentum_tendency", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "flux_pressure_m", "momentum_from_velocity", "small_flux", "big_speed_factor"]
+__all__ = ["momentum_tendency", "face_coefficients", "cell_coefficients", "cell_velocity", "face_state", "cell_terms", "flux_pressure_m", "momentum_from_velocity", "small_flux", "big_speed_factor", "momentum_tendency_no_coriolis", "face_state_no_coriolis", "face_state_no_curvature", "face_state_no_pressure", "face_state_no_coriolis_curvature", "face_state_no_coriolis_pressure", "cell_terms_no_coriolis", "cell_terms_no_curvature", "cell_terms_no_pressure", "cell_terms_no_coriolis_curvature", "cell_terms_no_coriolis_pressure", "flux_pressure_m_no_pressure", "SPECIALISED", "COMBINATIONS"]
 
 
 def momentum_tendency(L1, L2, q1, epsilon, omega):
@@ -164,3 +164,276 @@ def big_speed_factor(Phi, eta):
     Operations: 3.
     """
     return Phi * (1 - eta) + 1
+
+
+def momentum_tendency_no_coriolis(L1, L2, q1, epsilon, omega):
+    """``momentum_tendency`` with coriolis off: omega = 0 folded."""
+    R = L2
+    return R
+
+
+def face_state_no_coriolis(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol):
+    """``face_state`` with coriolis off: omega = 0 folded."""
+    tol2 = q1_tol ** 2
+    tol4 = tol2 ** 2
+    del tol2
+    q1sq = q1 ** 2
+    q1p4 = q1sq ** 2
+    D = q1p4 + numpy.maximum(q1p4, tol4)
+    del q1p4, tol4
+    r2 = 2 / D
+    del D
+    r = numpy.sqrt(r2)
+    del r2
+    mq = m * q1
+    v = mq * r
+    del mq, r
+    m_f = q1 * v
+    f1 = inv_g * m_f
+    Av = alpha_g2 * v
+    psi = sqrt_g_b1 + v * Av
+    del Av
+    kpsi = k * psi
+    del psi
+    p = c_p * kpsi * q1sq
+    del q1sq
+    f2 = inv_g * v * m_f + p
+    kA = 1 / 2 * alpha_g2 * k
+    X = kA * v
+    del kA
+    e = epsilon * q1
+    Y = X * e
+    T = abs(Y - v)
+    Z = e * (kpsi - X * Y)
+    del X, Y, e, kpsi
+    a = inv_g * (T + numpy.sqrt(abs(Z)))
+    del T, Z
+    return (v, m_f, f1, f2, p, a)
+
+
+def face_state_no_curvature(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol):
+    """``face_state`` with curvature off: alpha_g2 = 0 folded."""
+    tol2 = q1_tol ** 2
+    tol4 = tol2 ** 2
+    del tol2
+    q1sq = q1 ** 2
+    q1p4 = q1sq ** 2
+    D = q1p4 + numpy.maximum(q1p4, tol4)
+    del q1p4, tol4
+    r2 = 2 / D
+    del D
+    r = numpy.sqrt(r2)
+    del r2
+    mq = m * q1
+    v = mq * r
+    del mq, r
+    m_f = q1 * v
+    f1 = inv_g * m_f
+    two_omega = 2 * omega
+    psi = sqrt_g_b1 + v * two_omega
+    del two_omega
+    kpsi = k * psi
+    del psi
+    p = c_p * kpsi * q1sq
+    eo = epsilon * omega
+    eoq = eo * q1sq
+    del eo, q1sq
+    f2 = inv_g * v * (eoq + m_f) + p
+    del eoq
+    k1 = k + 1
+    kw = 1 / 2 * k1 * omega
+    del k1
+    X = kw
+    del kw
+    e = epsilon * q1
+    Y = X * e
+    T = abs(Y - v)
+    Z = e * (kpsi - X * Y)
+    del X, Y, e, kpsi
+    a = inv_g * (T + numpy.sqrt(abs(Z)))
+    del T, Z
+    return (v, m_f, f1, f2, p, a)
+
+
+def face_state_no_pressure(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol):
+    """``face_state`` with pressure off: k = 0 folded."""
+    tol2 = q1_tol ** 2
+    tol4 = tol2 ** 2
+    del tol2
+    q1sq = q1 ** 2
+    q1p4 = q1sq ** 2
+    D = q1p4 + numpy.maximum(q1p4, tol4)
+    del q1p4, tol4
+    r2 = 2 / D
+    del D
+    r = numpy.sqrt(r2)
+    del r2
+    mq = m * q1
+    v = mq * r
+    del mq, r
+    m_f = q1 * v
+    f1 = inv_g * m_f
+    eo = epsilon * omega
+    eoq = eo * q1sq
+    del eo, q1sq
+    f2 = inv_g * v * (eoq + m_f)
+    del eoq
+    k1 = 1
+    kw = 1 / 2 * k1 * omega
+    del k1
+    X = kw
+    del kw
+    e = epsilon * q1
+    Y = X * e
+    T = abs(Y - v)
+    Z = e * -(X * Y)
+    del X, Y, e
+    a = inv_g * (T + numpy.sqrt(abs(Z)))
+    del T, Z
+    return (v, m_f, f1, f2, numpy.zeros_like(q1), a)
+
+
+def face_state_no_coriolis_curvature(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol):
+    """``face_state`` with coriolis, curvature off: alpha_g2, omega = 0 folded."""
+    tol2 = q1_tol ** 2
+    tol4 = tol2 ** 2
+    del tol2
+    q1sq = q1 ** 2
+    q1p4 = q1sq ** 2
+    D = q1p4 + numpy.maximum(q1p4, tol4)
+    del q1p4, tol4
+    r2 = 2 / D
+    del D
+    r = numpy.sqrt(r2)
+    del r2
+    mq = m * q1
+    v = mq * r
+    del mq, r
+    m_f = q1 * v
+    f1 = inv_g * m_f
+    psi = sqrt_g_b1
+    kpsi = k * psi
+    del psi
+    p = c_p * kpsi * q1sq
+    del q1sq
+    f2 = inv_g * v * m_f + p
+    e = epsilon * q1
+    T = abs(-v)
+    Z = e * kpsi
+    del e, kpsi
+    a = inv_g * (T + numpy.sqrt(abs(Z)))
+    del T, Z
+    return (v, m_f, f1, f2, p, a)
+
+
+def face_state_no_coriolis_pressure(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol):
+    """``face_state`` with coriolis, pressure off: k, omega = 0 folded."""
+    tol2 = q1_tol ** 2
+    tol4 = tol2 ** 2
+    del tol2
+    q1sq = q1 ** 2
+    q1p4 = q1sq ** 2
+    del q1sq
+    D = q1p4 + numpy.maximum(q1p4, tol4)
+    del q1p4, tol4
+    r2 = 2 / D
+    del D
+    r = numpy.sqrt(r2)
+    del r2
+    mq = m * q1
+    v = mq * r
+    del mq, r
+    m_f = q1 * v
+    f1 = inv_g * m_f
+    f2 = inv_g * v * m_f
+    T = abs(-v)
+    a = inv_g * T
+    del T
+    return (v, m_f, f1, f2, numpy.zeros_like(q1), a)
+
+
+def cell_terms_no_coriolis(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta):
+    """``cell_terms`` with coriolis off: omega = 0 folded."""
+    q1sq = q1 ** 2
+    Av = alpha_g2 * v
+    psi = sqrt_g_b1 + v * Av
+    del Av
+    curv = c_beta * v * m
+    kb = c_beta_p * (k + 1)
+    pres = kb * psi * q1sq
+    del kb, q1sq
+    S = curv + pres + q1 * sqrt_g_b2
+    del curv, pres
+    ntan = -tan_delta
+    friction = ntan * q1 * numpy.minimum(0, psi)
+    del ntan
+    return (psi, S, friction)
+
+
+def cell_terms_no_curvature(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta):
+    """``cell_terms`` with curvature off: alpha_g2, c_beta, c_beta_p = 0 folded."""
+    two_omega = 2 * omega
+    psi = sqrt_g_b1 + v * two_omega
+    del two_omega
+    S = q1 * sqrt_g_b2
+    ntan = -tan_delta
+    friction = ntan * q1 * numpy.minimum(0, psi)
+    del ntan
+    return (psi, S, friction)
+
+
+def cell_terms_no_pressure(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta):
+    """``cell_terms`` with pressure off: c_beta_p, k = 0 folded."""
+    q1sq = q1 ** 2
+    two_omega = 2 * omega
+    Av = alpha_g2 * v
+    psi = sqrt_g_b1 + v * (Av + two_omega)
+    del Av, two_omega
+    two_eo = 2 * epsilon * omega
+    curv = c_beta * v * (m + q1sq * two_eo)
+    del q1sq, two_eo
+    S = curv + q1 * sqrt_g_b2
+    del curv
+    ntan = -tan_delta
+    friction = ntan * q1 * numpy.minimum(0, psi)
+    del ntan
+    return (psi, S, friction)
+
+
+def cell_terms_no_coriolis_curvature(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta):
+    """``cell_terms`` with coriolis, curvature off: alpha_g2, c_beta, c_beta_p, omega = 0 folded."""
+    psi = sqrt_g_b1
+    S = q1 * sqrt_g_b2
+    ntan = -tan_delta
+    friction = ntan * q1 * numpy.minimum(0, psi)
+    del ntan
+    return (psi, S, friction)
+
+
+def cell_terms_no_coriolis_pressure(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta):
+    """``cell_terms`` with coriolis, pressure off: c_beta_p, k, omega = 0 folded."""
+    Av = alpha_g2 * v
+    psi = sqrt_g_b1 + v * Av
+    del Av
+    curv = c_beta * v * m
+    S = curv + q1 * sqrt_g_b2
+    del curv
+    ntan = -tan_delta
+    friction = ntan * q1 * numpy.minimum(0, psi)
+    del ntan
+    return (psi, S, friction)
+
+
+def flux_pressure_m_no_pressure(q1, g, psi, epsilon, k):
+    """``flux_pressure_m`` with pressure off: k = 0 folded."""
+    return numpy.zeros_like(q1)
+
+
+# kernel → the switches off (in derivation/build_numba.py's SWITCHES order) → the kernel specialised to them
+SPECIALISED = {
+    "momentum_tendency": {(): momentum_tendency, ('coriolis',): momentum_tendency_no_coriolis, ('curvature',): momentum_tendency, ('pressure',): momentum_tendency, ('coriolis', 'curvature'): momentum_tendency_no_coriolis, ('coriolis', 'pressure'): momentum_tendency_no_coriolis, ('curvature', 'pressure'): momentum_tendency, ('coriolis', 'curvature', 'pressure'): momentum_tendency_no_coriolis},
+    "face_state": {(): face_state, ('coriolis',): face_state_no_coriolis, ('curvature',): face_state_no_curvature, ('pressure',): face_state_no_pressure, ('coriolis', 'curvature'): face_state_no_coriolis_curvature, ('coriolis', 'pressure'): face_state_no_coriolis_pressure, ('curvature', 'pressure'): face_state_no_pressure, ('coriolis', 'curvature', 'pressure'): face_state_no_coriolis_pressure},
+    "cell_terms": {(): cell_terms, ('coriolis',): cell_terms_no_coriolis, ('curvature',): cell_terms_no_curvature, ('pressure',): cell_terms_no_pressure, ('coriolis', 'curvature'): cell_terms_no_coriolis_curvature, ('coriolis', 'pressure'): cell_terms_no_coriolis_pressure, ('curvature', 'pressure'): cell_terms_no_curvature, ('coriolis', 'curvature', 'pressure'): cell_terms_no_coriolis_curvature},
+    "flux_pressure_m": {(): flux_pressure_m, ('coriolis',): flux_pressure_m, ('curvature',): flux_pressure_m, ('pressure',): flux_pressure_m_no_pressure, ('coriolis', 'curvature'): flux_pressure_m, ('coriolis', 'pressure'): flux_pressure_m_no_pressure, ('curvature', 'pressure'): flux_pressure_m_no_pressure, ('coriolis', 'curvature', 'pressure'): flux_pressure_m_no_pressure},
+}
+COMBINATIONS = ((), ('coriolis',), ('curvature',), ('pressure',), ('coriolis', 'curvature'), ('coriolis', 'pressure'), ('curvature', 'pressure'), ('coriolis', 'curvature', 'pressure'))

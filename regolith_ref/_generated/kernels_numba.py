@@ -39,9 +39,13 @@ def momentum_tendency_no_coriolis(L1, L2, q1, epsilon, omega):
 @numba.njit(cache=True, error_model="numpy")
 def momentum_tendency_switched(variant, L1, L2, q1, epsilon, omega):
     """``momentum_tendency`` specialised to the switches off of COMBINATIONS[variant]."""
-    if variant == 0 or variant == 2 or variant == 3 or variant == 6:
-        return momentum_tendency(L1, L2, q1, epsilon, omega)
-    return momentum_tendency_no_coriolis(L1, L2, q1, epsilon, omega)
+    if variant == 0 or variant == 2 or variant == 3 or variant == 6:  # momentum_tendency
+        c = 2 * epsilon * omega
+        R = L2 - L1 * c * q1
+        return R
+    # momentum_tendency_no_coriolis
+    R = L2
+    return R
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -231,17 +235,150 @@ def face_state_no_coriolis_pressure(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsi
 @numba.njit(cache=True, error_model="numpy")
 def face_state_switched(variant, q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol):
     """``face_state`` specialised to the switches off of COMBINATIONS[variant]."""
-    if variant == 0:
-        return face_state(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol)
-    if variant == 1:
-        return face_state_no_coriolis(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol)
-    if variant == 2:
-        return face_state_no_curvature(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol)
-    if variant == 3 or variant == 6:
-        return face_state_no_pressure(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol)
-    if variant == 4:
-        return face_state_no_coriolis_curvature(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol)
-    return face_state_no_coriolis_pressure(q1, m, inv_g, alpha_g2, sqrt_g_b1, c_p, epsilon, omega, k, q1_tol)
+    if variant == 0:  # face_state
+        tol2 = q1_tol * q1_tol
+        tol4 = tol2 * tol2
+        q1sq = q1 * q1
+        q1p4 = q1sq * q1sq
+        D = q1p4 + _maximum(q1p4, tol4)
+        r2 = 2 / D
+        r = math.sqrt(r2)
+        mq = m * q1
+        v = mq * r
+        m_f = q1 * v
+        f1 = inv_g * m_f
+        two_omega = 2 * omega
+        Av = alpha_g2 * v
+        psi = sqrt_g_b1 + v * (Av + two_omega)
+        kpsi = k * psi
+        p = c_p * kpsi * q1sq
+        eo = epsilon * omega
+        eoq = eo * q1sq
+        f2 = inv_g * v * (eoq + m_f) + p
+        k1 = k + 1
+        kw = 1 / 2 * k1 * omega
+        kA = 1 / 2 * alpha_g2 * k
+        X = kA * v + kw
+        e = epsilon * q1
+        Y = X * e
+        T = abs(Y - v)
+        Z = e * (kpsi - X * Y)
+        a = inv_g * (T + math.sqrt(abs(Z)))
+        return (v, m_f, f1, f2, p, a)
+    if variant == 1:  # face_state_no_coriolis
+        tol2 = q1_tol * q1_tol
+        tol4 = tol2 * tol2
+        q1sq = q1 * q1
+        q1p4 = q1sq * q1sq
+        D = q1p4 + _maximum(q1p4, tol4)
+        r2 = 2 / D
+        r = math.sqrt(r2)
+        mq = m * q1
+        v = mq * r
+        m_f = q1 * v
+        f1 = inv_g * m_f
+        Av = alpha_g2 * v
+        psi = sqrt_g_b1 + v * Av
+        kpsi = k * psi
+        p = c_p * kpsi * q1sq
+        f2 = inv_g * v * m_f + p
+        kA = 1 / 2 * alpha_g2 * k
+        X = kA * v
+        e = epsilon * q1
+        Y = X * e
+        T = abs(Y - v)
+        Z = e * (kpsi - X * Y)
+        a = inv_g * (T + math.sqrt(abs(Z)))
+        return (v, m_f, f1, f2, p, a)
+    if variant == 2:  # face_state_no_curvature
+        tol2 = q1_tol * q1_tol
+        tol4 = tol2 * tol2
+        q1sq = q1 * q1
+        q1p4 = q1sq * q1sq
+        D = q1p4 + _maximum(q1p4, tol4)
+        r2 = 2 / D
+        r = math.sqrt(r2)
+        mq = m * q1
+        v = mq * r
+        m_f = q1 * v
+        f1 = inv_g * m_f
+        two_omega = 2 * omega
+        psi = sqrt_g_b1 + v * two_omega
+        kpsi = k * psi
+        p = c_p * kpsi * q1sq
+        eo = epsilon * omega
+        eoq = eo * q1sq
+        f2 = inv_g * v * (eoq + m_f) + p
+        k1 = k + 1
+        kw = 1 / 2 * k1 * omega
+        X = kw
+        e = epsilon * q1
+        Y = X * e
+        T = abs(Y - v)
+        Z = e * (kpsi - X * Y)
+        a = inv_g * (T + math.sqrt(abs(Z)))
+        return (v, m_f, f1, f2, p, a)
+    if variant == 3 or variant == 6:  # face_state_no_pressure
+        tol2 = q1_tol * q1_tol
+        tol4 = tol2 * tol2
+        q1sq = q1 * q1
+        q1p4 = q1sq * q1sq
+        D = q1p4 + _maximum(q1p4, tol4)
+        r2 = 2 / D
+        r = math.sqrt(r2)
+        mq = m * q1
+        v = mq * r
+        m_f = q1 * v
+        f1 = inv_g * m_f
+        eo = epsilon * omega
+        eoq = eo * q1sq
+        f2 = inv_g * v * (eoq + m_f)
+        k1 = 1
+        kw = 1 / 2 * k1 * omega
+        X = kw
+        e = epsilon * q1
+        Y = X * e
+        T = abs(Y - v)
+        Z = e * -(X * Y)
+        a = inv_g * (T + math.sqrt(abs(Z)))
+        return (v, m_f, f1, f2, 0.0, a)
+    if variant == 4:  # face_state_no_coriolis_curvature
+        tol2 = q1_tol * q1_tol
+        tol4 = tol2 * tol2
+        q1sq = q1 * q1
+        q1p4 = q1sq * q1sq
+        D = q1p4 + _maximum(q1p4, tol4)
+        r2 = 2 / D
+        r = math.sqrt(r2)
+        mq = m * q1
+        v = mq * r
+        m_f = q1 * v
+        f1 = inv_g * m_f
+        psi = sqrt_g_b1
+        kpsi = k * psi
+        p = c_p * kpsi * q1sq
+        f2 = inv_g * v * m_f + p
+        e = epsilon * q1
+        T = abs(-v)
+        Z = e * kpsi
+        a = inv_g * (T + math.sqrt(abs(Z)))
+        return (v, m_f, f1, f2, p, a)
+    # face_state_no_coriolis_pressure
+    tol2 = q1_tol * q1_tol
+    tol4 = tol2 * tol2
+    q1sq = q1 * q1
+    q1p4 = q1sq * q1sq
+    D = q1p4 + _maximum(q1p4, tol4)
+    r2 = 2 / D
+    r = math.sqrt(r2)
+    mq = m * q1
+    v = mq * r
+    m_f = q1 * v
+    f1 = inv_g * m_f
+    f2 = inv_g * v * m_f
+    T = abs(-v)
+    a = inv_g * T
+    return (v, m_f, f1, f2, 0.0, a)
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -327,17 +464,62 @@ def cell_terms_no_coriolis_pressure(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_
 @numba.njit(cache=True, error_model="numpy")
 def cell_terms_switched(variant, q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta):
     """``cell_terms`` specialised to the switches off of COMBINATIONS[variant]."""
-    if variant == 0:
-        return cell_terms(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta)
-    if variant == 1:
-        return cell_terms_no_coriolis(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta)
-    if variant == 2 or variant == 6:
-        return cell_terms_no_curvature(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta)
-    if variant == 3:
-        return cell_terms_no_pressure(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta)
-    if variant == 4 or variant == 7:
-        return cell_terms_no_coriolis_curvature(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta)
-    return cell_terms_no_coriolis_pressure(q1, m, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, epsilon, omega, k, tan_delta)
+    if variant == 0:  # cell_terms
+        q1sq = q1 * q1
+        two_omega = 2 * omega
+        Av = alpha_g2 * v
+        psi = sqrt_g_b1 + v * (Av + two_omega)
+        two_eo = 2 * epsilon * omega
+        curv = c_beta * v * (m + q1sq * two_eo)
+        kb = c_beta_p * (k + 1)
+        pres = kb * psi * q1sq
+        S = curv + pres + q1 * sqrt_g_b2
+        ntan = -tan_delta
+        friction = ntan * q1 * _minimum(0, psi)
+        return (psi, S, friction)
+    if variant == 1:  # cell_terms_no_coriolis
+        q1sq = q1 * q1
+        Av = alpha_g2 * v
+        psi = sqrt_g_b1 + v * Av
+        curv = c_beta * v * m
+        kb = c_beta_p * (k + 1)
+        pres = kb * psi * q1sq
+        S = curv + pres + q1 * sqrt_g_b2
+        ntan = -tan_delta
+        friction = ntan * q1 * _minimum(0, psi)
+        return (psi, S, friction)
+    if variant == 2 or variant == 6:  # cell_terms_no_curvature
+        two_omega = 2 * omega
+        psi = sqrt_g_b1 + v * two_omega
+        S = q1 * sqrt_g_b2
+        ntan = -tan_delta
+        friction = ntan * q1 * _minimum(0, psi)
+        return (psi, S, friction)
+    if variant == 3:  # cell_terms_no_pressure
+        q1sq = q1 * q1
+        two_omega = 2 * omega
+        Av = alpha_g2 * v
+        psi = sqrt_g_b1 + v * (Av + two_omega)
+        two_eo = 2 * epsilon * omega
+        curv = c_beta * v * (m + q1sq * two_eo)
+        S = curv + q1 * sqrt_g_b2
+        ntan = -tan_delta
+        friction = ntan * q1 * _minimum(0, psi)
+        return (psi, S, friction)
+    if variant == 4 or variant == 7:  # cell_terms_no_coriolis_curvature
+        psi = sqrt_g_b1
+        S = q1 * sqrt_g_b2
+        ntan = -tan_delta
+        friction = ntan * q1 * _minimum(0, psi)
+        return (psi, S, friction)
+    # cell_terms_no_coriolis_pressure
+    Av = alpha_g2 * v
+    psi = sqrt_g_b1 + v * Av
+    curv = c_beta * v * m
+    S = curv + q1 * sqrt_g_b2
+    ntan = -tan_delta
+    friction = ntan * q1 * _minimum(0, psi)
+    return (psi, S, friction)
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -355,9 +537,10 @@ def flux_pressure_m_no_pressure(q1, g, psi, epsilon, k):
 @numba.njit(cache=True, error_model="numpy")
 def flux_pressure_m_switched(variant, q1, g, psi, epsilon, k):
     """``flux_pressure_m`` specialised to the switches off of COMBINATIONS[variant]."""
-    if variant == 0 or variant == 1 or variant == 2 or variant == 4:
-        return flux_pressure_m(q1, g, psi, epsilon, k)
-    return flux_pressure_m_no_pressure(q1, g, psi, epsilon, k)
+    if variant == 0 or variant == 1 or variant == 2 or variant == 4:  # flux_pressure_m
+        return -1 / 2 * epsilon * k * psi * (q1 * q1) / g
+    # flux_pressure_m_no_pressure
+    return 0.0
 
 
 @numba.njit(cache=True, error_model="numpy")

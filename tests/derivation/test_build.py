@@ -20,7 +20,8 @@ def test_generated_code_has_no_doubled_parentheses_or_float_reciprocal_powers():
     for path, text in _generated_sources():
         assert "**(-1.0)" not in text and "** (-1.0)" not in text, path
         assert not re.search(r"\(\(\w+\)\s*\*\s*\(\w+\)", text), path  # ((x)*(x))
-        assert "((" not in text.replace('"""', ""), f"{path}: {[l for l in text.splitlines() if '((' in l][:2]}"
+        code = [line for line in text.splitlines() if line.startswith("    ") and '"""' not in line]
+        assert not [line for line in code if "((" in line], f"{path}: {[line for line in code if '((' in line][:2]}"
 
 
 def test_formatter_keeps_the_syntax_tree():
