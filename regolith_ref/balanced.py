@@ -78,8 +78,7 @@ def source_at_rest(q1, C, grid, q1_tol):
     face = (grid.inv_g_face, grid.alpha_g2_face, grid.sqrt_g_b1_face, grid.c_p_face)
     face_state, cell_terms = (kernels.SPECIALISED[name][grid.switched_off] for name in ("face_state", "cell_terms"))
     p_plus = face_state(np.maximum(q1_plus, 0.0), zero, *face, eps, omega, one, q1_tol)[4]
-    p_minus = face_state(np.maximum(q1_minus, 0.0), zero, *(behind(c) for c in face), eps, omega, one,
-                                 q1_tol)[4]
-    S_rest = cell_terms(q1, zero, zero, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
-                                grid.c_beta_p, eps, omega, one, grid.tan_delta)[1]
+    p_minus = face_state(np.maximum(q1_minus, 0.0), zero, *(behind(c) for c in face), eps, omega, one, q1_tol)[4]
+    S_rest = cell_terms(q1, zero, zero, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta, grid.c_beta_p, eps,
+                        omega, one, grid.tan_delta)[1]
     return (p_plus - p_minus) / grid.dnu, S_rest

@@ -129,13 +129,14 @@ def _cell_terms(q1, m, grid, q1_tol):
     stretching is None where k does not depend on it (``Grid.k_varies``)."""
     u, v = kernels.cell_velocity(q1, m, grid.inv_sqrt_g, q1_tol)
     if not grid.k_varies:  # φ = δ (or pressure off): one k per scene, whatever the flow does
-        return u, None, *_kernel(grid, "cell_terms")(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
-                                            grid.c_beta_p, grid.epsilon, grid.omega_coriolis, grid.k_active,
-                                            grid.tan_delta), grid.k_active
+        return u, None, *_kernel(grid, "cell_terms")(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2,
+                                                     grid.c_beta, grid.c_beta_p, grid.epsilon, grid.omega_coriolis,
+                                                     grid.k_active, grid.tan_delta), grid.k_active
     du_cell, du_face = stretching(u, m != 0.0)
     k = _earth_pressure(grid, du_cell)
-    psi, S, friction = _kernel(grid, "cell_terms")(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
-                                          grid.c_beta_p, grid.epsilon, grid.omega_coriolis, k, grid.tan_delta)
+    psi, S, friction = _kernel(grid, "cell_terms")(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2,
+                                                   grid.c_beta, grid.c_beta_p, grid.epsilon, grid.omega_coriolis, k,
+                                                   grid.tan_delta)
     return u, du_face, psi, S, friction, k
 
 
@@ -184,8 +185,9 @@ def _face_fluxes(q1, m, u, du_face, rest, grid, numerics, q1_tol, q3, eta, cell)
         if limiter == "none":  # a limited slope is 0 beside a resting neighbour: the faces are at rest already
             m_f = np.where(rest & rest_r, 0.0, m_f)
     k_face = grid.k_active if du_face is None else _earth_pressure(grid, du_face)
-    v_f, m_f, f1, f2, p, a_f = _kernel(grid, "face_state")(q1_f, m_f, grid.inv_g_face, grid.alpha_g2_face, grid.sqrt_g_b1_face,
-                                                  grid.c_p_face, grid.epsilon, grid.omega_coriolis, k_face, q1_tol)
+    v_f, m_f, f1, f2, p, a_f = _kernel(grid, "face_state")(q1_f, m_f, grid.inv_g_face, grid.alpha_g2_face,
+                                                           grid.sqrt_g_b1_face, grid.c_p_face, grid.epsilon,
+                                                           grid.omega_coriolis, k_face, q1_tol)
     a = np.maximum(a_f[0], a_f[1])
     sides = [f1, f2]
     if q3 is not None:

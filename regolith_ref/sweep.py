@@ -49,7 +49,7 @@ import os
 import pathlib
 import signal
 
-from regolith_ref import output
+from regolith_ref import backends, output
 from regolith_ref.result import PLOTTABLE_KEYS, SUMMARY_KEYS, _atomic_write
 from regolith_ref.scene import Scene, SceneError, read_toml
 from regolith_ref.solver import solve
@@ -165,7 +165,9 @@ def _point_scene(base, keys, combo):
                 raise SweepError(f"base [{table}] must be a table")
             entries[name] = value
     try:
-        return Scene.from_dict(mapping)
+        scene = Scene.from_dict(mapping)
+        backends.require(scene.backend)  # an optional backend not installed: refused before anything runs
+        return scene
     except SceneError as error:
         where = ", ".join(f"{k} = {v!r}" for k, v in zip(keys, combo))
         raise SweepError(f"{error} (sweep point {where})") from None

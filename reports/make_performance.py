@@ -251,13 +251,16 @@ def backends_section(doc):
         sw = doc["sweep"]
         out += [f"The figure-13(a) sweep (`regolith sweep sweeps/fig13a.toml --workers 2`, 18 points, N = 256, "
                 f"t_end = 100, with `numerics.backend` set in its base), wall time: NumPy {sw['numpy']:.1f} s, "
-                f"Numba {sw['numba']:.1f} s (target < 10 s: {'met' if sw['numba'] < 10 else 'not met'}).", ""]
+                f"Numba {sw['numba']:.1f} s (target < 10 s: {'met' if sw['numba'] < 10 else 'not met'} here). The "
+                "NumPy figure is to be read against the sweep file's own, about 20 s on the two cores unshared: "
+                "the load of the neighbours stretches both.", ""]
     base = {r["backend"]: r["us_per_cell_step"] for r in doc["switches"] if r["case"] == "all on"}
     out += ["Each physics switch, N = 1024, a batch of 16 (so that the work, not the per-step Python, is timed; "
-            "µs per cell-step, and the saving against every term on). The Numba backend runs kernels specialised "
-            "to the switches (derivation/build_numba.py: the switched-off terms folded away); the NumPy backend "
-            "runs the full kernels with zero coefficients. A switch also changes the flow, and so Δt and the "
-            "steps, which the per-cell-step figure divides out.", "",
+            "µs per cell-step, and the saving against every term on). Both backends run kernels specialised "
+            "to the terms switched off (derivation/build_numba.py: those terms' coefficients folded to zero and "
+            "their operations dropped; NumPy picks them per batch, ``Grid.switched_off``, Numba per row). "
+            "Shedding off changes no kernel (it skips the ψ ≥ 0 check of each step). A switch also changes the "
+            "flow, and so Δt and the steps, which the per-cell-step figure divides out.", "",
             "| case | steps | NumPy µs | NumPy saving | Numba µs | Numba saving |", "|---|---|---|---|---|---|"]
     cases = {}
     for r in doc["switches"]:

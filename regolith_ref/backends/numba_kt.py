@@ -2,7 +2,9 @@
 compiled with Numba: the same operations in the same order, one cell or face at a time.
 
 Model formulas come from ``_generated/kernels_numba.py`` (the NumPy kernels' own syntax trees,
-derivation/build_numba.py), passed in as the scene's specialised kernels; what is written here is
+derivation/build_numba.py), each the ``<kernel>_switched`` one, which runs the kernel specialised
+to the switched-off terms numbered ``variant`` (``kernels_numba.COMBINATIONS``, chosen per row group
+by the stepper, the same choice ``Grid.switched_off`` makes for NumPy); what is written here is
 the scheme that ``kt.py``, ``stencils.py``, ``mixture.py`` and ``friction.py`` write with arrays
 (shifts, limiters, faces, the central flux, the resting-face rules, the friction clamp), mirrored
 statement by statement: each ``np.where`` a conditional, each ``ahead``/``behind`` an index j ± 1

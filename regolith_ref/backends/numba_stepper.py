@@ -4,8 +4,9 @@
 What the NumPy stepper does per step in Python (Δt, the step's rejection and redo, shedding and
 its ledger, the source callback) it still does here, through the base class; the operator and the
 stage update, the work per cell, are compiled. The kernels of a scene are the generated ones
-specialised to its physics switches (``kernels_numba.SPECIALISED``): Coriolis off or ω = 0,
-curvature off, pressure off each drop their terms' operations.
+specialised to its physics switches (``kernels_numba.SPECIALISED``), row by row, so that a batch
+mixing switches still runs each row's own: Coriolis off or ω = 0, curvature off, pressure off each
+drop their terms' operations.
 """
 
 import numba

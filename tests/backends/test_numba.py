@@ -152,3 +152,15 @@ def test_a_missing_numba_exits_2_naming_the_extra(tmp_path, capsys, monkeypatch)
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and 'numerics.backend = \'numba\' needs the optional dependency numba: pip install ".[fast]"' in err
     assert not (tmp_path / "out").exists()
+
+
+def test_a_sweep_of_a_missing_backend_exits_2_before_running(tmp_path, capsys, monkeypatch):
+    from regolith_ref import backends
+
+    monkeypatch.setattr(backends.importlib.util, "find_spec", lambda name: None)
+    sweep = tmp_path / "s.toml"
+    sweep.write_text((ROOT / "sweeps" / "fig13a.toml").read_text().replace("[base.numerics]\n", '[base.numerics]\nbackend = "numba"\n'))
+    assert main(["sweep", str(sweep), "--out", str(tmp_path / "out"), "--workers", "1"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and 'pip install ".[fast]"' in err
+    assert not (tmp_path / "out").exists()
