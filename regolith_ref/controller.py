@@ -16,7 +16,7 @@ import warnings
 import numpy as np
 
 from regolith_ref import mixture, settling
-from regolith_ref._generated import balance
+from regolith_ref._generated import conservation, variables
 from regolith_ref.admissibility import admissibility
 from regolith_ref.grid import grid_rows
 from regolith_ref.result import FORMAT_VERSION, Result
@@ -63,8 +63,9 @@ class Controller:
                 break
             before = (state.t.copy(), state.q1, state.m, state.q3)  # the stepper returns new arrays
             self._advance(tend)
+            after = self._before_shedding()
             tend = self.stepper.shed(state, self.active, self.ledgers)
-            self._record(tend, before)
+            self._record(tend, before, after)
             self._halt(self.active & ((self.steps >= self.max_steps) | self._collapsed(state.t - before[0])))
             self._remember()
             if self.progress is not None:
@@ -107,21 +108,33 @@ class Controller:
     def _snapshot(self, b, time):
         self.snapshots[b].append((time, *self.state.row(b)))
 
-    def _interpolated(self, b, time, before):
-        """Scene b at an output time inside its last step (t₀, t₁]: (1 − w)·state(t₀) + w·state(t₁),
-        w = (t − t₀)/(t₁ − t₀); both terms are ≥ 0 where q₁ is, so the snapshot's h is too."""
+    def _before_shedding(self):
+        """Copies of (q₁, m, q₃) as the step left them, before shedding empties cells in place, when
+        an output time falls inside the step just taken (else None): nothing is shed before t₁."""
+        t = self.state.t
+        inside = [b for b in np.nonzero(self.active)[0]
+                  if self.next_out[b] < len(self.times[b]) and self.times[b][self.next_out[b]] < t[b]]
+        if not inside:
+            return None
+        state = self.state
+        return state.q1.copy(), state.m.copy(), None if state.q3 is None else state.q3.copy()
+
+    def _interpolated(self, b, time, before, after):
+        """Scene b at an output time inside its last step, t₀ < t < t₁: (1 − w)·state(t₀) +
+        w·state(t₁⁻), w = (t − t₀)/(t₁ − t₀), with state(t₁⁻) the step's result before the cells that
+        lost contact at t₁ were shed (the ledger holds them at t₁ > t). Both terms are ≥ 0 where q₁
+        is, so the snapshot's h is too, and its mass plus the ledger up to t is the initial mass."""
         t0, t1 = before[0][b], self.state.t[b]
         if time == t1:
             return self._snapshot(b, time)
         w = (time - t0) / (t1 - t0)
-        now = self.state.row(b)
-        self.snapshots[b].append((time, *(None if x is None else (1.0 - w) * x[b] + w * y
-                                          for x, y in zip(before[1:], now))))
+        self.snapshots[b].append((time, *(None if x is None else (1.0 - w) * x[b] + w * y[b]
+                                          for x, y in zip(before[1:], after))))
 
-    def _record(self, tend, before=None):
-        """Store the snapshots whose time has been reached (inside the last step, from ``before``:
-        the (t, q₁, m, q₃) it started from); finish scenes that reached t_end (``tend``: the
-        tendencies at the current state)."""
+    def _record(self, tend, before=None, after=None):
+        """Store the snapshots whose time has been reached (inside the last step, from ``before``,
+        the (t, q₁, m, q₃) it started from, and ``after``, its result before shedding); finish scenes
+        that reached t_end (``tend``: the tendencies at the current state)."""
         t = self.state.t
         for b in np.nonzero(self.active)[0]:
             times = self.times[b]
@@ -129,7 +142,7 @@ class Controller:
                 if before is None:
                     self._snapshot(b, times[self.next_out[b]])
                 else:
-                    self._interpolated(b, times[self.next_out[b]], before)
+                    self._interpolated(b, times[self.next_out[b]], before, after)
                 self.next_out[b] += 1
             if self.next_out[b] == len(times):
                 self.active[b] = False
@@ -198,9 +211,9 @@ class Controller:
         m = np.stack([s[2] for s in self.snapshots[b]])
         g, sqrt_g = grid.g[b], grid.sqrt_g[b]
         eps, omega = grid.epsilon[b, 0], grid.omega_coriolis[b, 0]
-        u = balance.velocity_from_momentum(q1, m, sqrt_g, state.q1_tol[b, 0])
-        h = balance.depth_from_mass(q1, g)
-        H = balance.vertical_extent(q1, sqrt_g)
+        u = variables.velocity_from_momentum(q1, m, sqrt_g, state.q1_tol[b, 0])
+        h = conservation.depth_from_mass(q1, g)
+        H = conservation.vertical_extent(q1, sqrt_g)
         ledger = self.ledgers[b]
         mass_final = float(q1[-1].sum() * grid.dnu)
         mass_initial = float(state.mass_initial[b])
@@ -234,7 +247,7 @@ class Controller:
             summary |= mixture.summary(q1[-1], q3[-1], float(state.small_initial[b]), float(state.big_initial[b]),
                                        ledger, grid.dnu)
         return Result(scene=scene, nu=grid.nu.copy(), t=t, h=h, u=u, H=H, q1=q1,
-                      q2=balance.q2_from_momentum(m, q1, eps, omega), summary=summary, shed=ledger.arrays(), phi=phi,
+                      q2=variables.q2_from_momentum(m, q1, eps, omega), summary=summary, shed=ledger.arrays(), phi=phi,
                       history=dict(zip(("history_t", "history_moving_fraction"), history)))
 
     def _history(self, b):

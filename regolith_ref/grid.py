@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from regolith_ref._generated import balance, geometry, kernels, statics
+from regolith_ref._generated import at_rest, geometry, kernels, statics
 from regolith_ref.body import Body
 
 
@@ -52,6 +52,9 @@ class Grid:
     sqrt_g_b2: np.ndarray
     c_beta: np.ndarray
     c_beta_p: np.ndarray
+    # The terms every scene of the batch has off, as its coefficients show them (ω = 0 counts as
+    # Coriolis off): the kernels specialised to them (kernels.SPECIALISED) are the ones to call.
+    switched_off: tuple = ()
     eq_W: np.ndarray | None = None  # the equipotential's parts h = C W + P, for variables = "equilibrium"
     eq_W_face: np.ndarray | None = None
     eq_P: np.ndarray | None = None
@@ -81,6 +84,15 @@ def omega_th_sq_seen(body, omega):
     return omega * omega if at_omega_th(body, omega) else body.omega_th_sq
 
 
+def switched_off(omega_coriolis, alpha_g2_face, alpha_g2, c_beta, c_beta_p, k_active, k_passive):
+    """The terms off in every row of these coefficients (``kernels.COMBINATIONS``' names): Coriolis
+    where ω is 0, curvature where α/g² and the β coefficients are, pressure where k and c_βp are."""
+    off = {"coriolis": not omega_coriolis.any(),
+           "curvature": not (alpha_g2_face.any() or alpha_g2.any() or c_beta.any() or c_beta_p.any()),
+           "pressure": not (k_active.any() or k_passive.any() or c_beta_p.any())}
+    return tuple(name for name, is_off in off.items() if is_off)
+
+
 def build_grid(scenes):
     """The grid of a batch of scenes that share ``cells``."""
     cells = scenes[0].cells  # a batch shares its cells (Scene.batch_key, checked by solve)
@@ -102,9 +114,9 @@ def build_grid(scenes):
     equilibrium = {}
     if scenes[0].variables == "equilibrium":
         equilibrium = dict(
-            eq_W=rows(lambda b, s: balance.equipotential_homogeneous(nu, b.mu_e, s.omega, b.A1, b.A2)),
-            eq_W_face=rows(lambda b, s: balance.equipotential_homogeneous(nu_face, b.mu_e, s.omega, b.A1, b.A2)),
-            eq_P=column(lambda b, s: balance.equipotential_particular(b.mu_e, s.omega, s.epsilon, b.A2_minus_A1,
+            eq_W=rows(lambda b, s: at_rest.equipotential_homogeneous(nu, b.mu_e, s.omega, b.A1, b.A2)),
+            eq_W_face=rows(lambda b, s: at_rest.equipotential_homogeneous(nu_face, b.mu_e, s.omega, b.A1, b.A2)),
+            eq_P=column(lambda b, s: at_rest.equipotential_particular(b.mu_e, s.omega, s.epsilon, b.A2_minus_A1,
                                                                       b.omega_th_sq)))
     sqrt_g, sqrt_g_face = (rows(lambda b, s: geometry.sqrt_g(x, b.mu_e)) for x in (nu, nu_face))
     b1, b1_face = (rows(lambda b, s: b.b1(x, s.omega)) for x in (nu, nu_face))
@@ -116,12 +128,14 @@ def build_grid(scenes):
     pressure = column(lambda b, s: 1.0 if s.pressure else 0.0)
     face = kernels.face_coefficients(sqrt_g_face, b1_face, alpha, epsilon)
     cell = kernels.cell_coefficients(sqrt_g, b1, b2, beta, alpha, epsilon, curvature, pressure)
+    omega_coriolis = column(lambda b, s: s.omega if s.coriolis else 0.0)
     return Grid(
+        switched_off=switched_off(omega_coriolis, face[1], cell[1], cell[4], cell[5], k_active, k_passive),
         **equilibrium,
         cells=cells, dnu=dnu, nu=nu, nu_face=nu_face,
         g=rows(lambda b, s: geometry.metric_g(nu, b.mu_e)), sqrt_g=sqrt_g, b2=b2,
         g_face=rows(lambda b, s: geometry.metric_g(nu_face, b.mu_e)), sqrt_g_face=sqrt_g_face, epsilon=epsilon,
-        omega_coriolis=column(lambda b, s: s.omega if s.coriolis else 0.0),
+        omega_coriolis=omega_coriolis,
         tan_delta=column(lambda b, s: math.tan(math.radians(s.delta_deg))),
         k_active=k_active, k_passive=k_passive, k_varies=bool(np.any(k_active != k_passive)),
         shedding=np.array([[s.shedding] for s in scenes]),

@@ -12,7 +12,7 @@ speeds). The flux depends on ν through g, b₁: it is evaluated with the face g
 coefficients the grid holds (``kernels.face_state`` and ``kernels.cell_terms`` are straight-line
 generated programs, derivation/program.py).
 
-The state is carried as (q₁, m) with m = q₂ − εωq₁² (derivation/balance.py): dm/dt follows from
+The state is carried as (q₁, m) with m = q₂ − εωq₁² (derivation/variables.py): dm/dt follows from
 dq₁/dt and dq₂/dt by the chain rule, and rest is m = 0 exactly. Whether a resting cell (m = 0)
 stays at rest is decided face by face by the yield criterion (3.6): a face beside it that friction
 holds (``holding_faces``: the force on the control volume between the two centres, pressure
@@ -35,7 +35,7 @@ from typing import NamedTuple
 import numpy as np
 
 from regolith_ref import balanced, mixture
-from regolith_ref._generated import balance, kernels
+from regolith_ref._generated import kernels
 from regolith_ref.stencils import ahead, behind, central_flux, faces, slopes
 
 
@@ -47,6 +47,11 @@ class Tendencies(NamedTuple):
     u: np.ndarray  # cell velocity ū₂
     psi: np.ndarray  # cell ψ
     L3: np.ndarray | None = None  # dq₃/dt of a mixture
+
+
+def _kernel(grid, name):
+    """The generated kernel ``name`` specialised to the terms the batch has off (``Grid.switched_off``)."""
+    return kernels.SPECIALISED[name][grid.switched_off]
 
 
 def _earth_pressure(grid, du):
@@ -83,7 +88,7 @@ def _reconstruct(q1, m, u, grid, numerics, q1_tol):
         # front where a limited m over a near-empty face q₁ is not bounded.
         q1_f, u_f = faces(np.stack((q1, u)), limiter, theta)
         q1_f = np.maximum(q1_f, 0.0)
-        return q1_f, balance.momentum_from_velocity(q1_f, u_f, grid.sqrt_g_face), None
+        return q1_f, kernels.momentum_from_velocity(q1_f, u_f, grid.sqrt_g_face), None
     q1_f, m_f = faces(np.stack((q1, m)), limiter, theta)
     if limiter == "none":  # a limited face of q₁ ≥ 0 is ≥ 0: its slope is at most 2 × the drop to a neighbour
         q1_f = np.maximum(q1_f, 0.0)
@@ -98,7 +103,7 @@ def _face_drive(q1, psi, S, friction, k, grid, dry):
     edge of the static band, held in its own cell, would be opened by the film just beyond it and
     leak into it without end)."""
     q1, S, friction = (np.where(dry, 0.0, x) for x in (q1, S, friction))
-    p = balance.flux_pressure_m(q1, grid.g, psi, grid.epsilon, k)
+    p = _kernel(grid, "flux_pressure_m")(q1, grid.g, psi, grid.epsilon, k)
     return (p - ahead(p)) / grid.dnu + 0.5 * (S + ahead(S)), 0.5 * (friction + ahead(friction))
 
 
@@ -124,13 +129,14 @@ def _cell_terms(q1, m, grid, q1_tol):
     stretching is None where k does not depend on it (``Grid.k_varies``)."""
     u, v = kernels.cell_velocity(q1, m, grid.inv_sqrt_g, q1_tol)
     if not grid.k_varies:  # φ = δ (or pressure off): one k per scene, whatever the flow does
-        return u, None, *kernels.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
-                                            grid.c_beta_p, grid.epsilon, grid.omega_coriolis, grid.k_active,
-                                            grid.tan_delta), grid.k_active
+        return u, None, *_kernel(grid, "cell_terms")(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2,
+                                                     grid.c_beta, grid.c_beta_p, grid.epsilon, grid.omega_coriolis,
+                                                     grid.k_active, grid.tan_delta), grid.k_active
     du_cell, du_face = stretching(u, m != 0.0)
     k = _earth_pressure(grid, du_cell)
-    psi, S, friction = kernels.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
-                                          grid.c_beta_p, grid.epsilon, grid.omega_coriolis, k, grid.tan_delta)
+    psi, S, friction = _kernel(grid, "cell_terms")(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2,
+                                                   grid.c_beta, grid.c_beta_p, grid.epsilon, grid.omega_coriolis, k,
+                                                   grid.tan_delta)
     return u, du_face, psi, S, friction, k
 
 
@@ -179,8 +185,9 @@ def _face_fluxes(q1, m, u, du_face, rest, grid, numerics, q1_tol, q3, eta, cell)
         if limiter == "none":  # a limited slope is 0 beside a resting neighbour: the faces are at rest already
             m_f = np.where(rest & rest_r, 0.0, m_f)
     k_face = grid.k_active if du_face is None else _earth_pressure(grid, du_face)
-    v_f, m_f, f1, f2, p, a_f = kernels.face_state(q1_f, m_f, grid.inv_g_face, grid.alpha_g2_face, grid.sqrt_g_b1_face,
-                                                  grid.c_p_face, grid.epsilon, grid.omega_coriolis, k_face, q1_tol)
+    v_f, m_f, f1, f2, p, a_f = _kernel(grid, "face_state")(q1_f, m_f, grid.inv_g_face, grid.alpha_g2_face,
+                                                           grid.sqrt_g_b1_face, grid.c_p_face, grid.epsilon,
+                                                           grid.omega_coriolis, k_face, q1_tol)
     a = np.maximum(a_f[0], a_f[1])
     sides = [f1, f2]
     if q3 is not None:
@@ -223,7 +230,7 @@ def tendencies(q1, m, grid, numerics, q1_tol, source=None, q3=None, eta=None):
     if source is not None:
         L1 = L1 + source[0]
         L2 = L2 + source[1]
-    R = kernels.momentum_tendency(L1, L2, q1, grid.epsilon, grid.omega_coriolis)
+    R = _kernel(grid, "momentum_tendency")(L1, L2, q1, grid.epsilon, grid.omega_coriolis)
     L3 = None
     if q3 is not None:
         L3 = (behind(H3) - H3) / grid.dnu

@@ -66,3 +66,15 @@ def test_an_interpolated_snapshot_converges_to_the_state_a_run_ending_there_land
         distances.append(np.abs(through.q1[1] - landing.q1[-1]).sum() / landing.q1[-1].sum())
     assert 0.0 < distances[0] < 1e-3
     assert distances[1] < distances[0] / 4.0 and distances[2] < distances[1] / 4.0
+
+
+def test_the_ledger_closes_at_every_interpolated_snapshot_of_a_shedding_run():
+    """Cells shed at the end of a step, t₁: a snapshot inside the step holds them still, and the
+    ledger up to its time does not, so mass on the body + mass shed by then = the initial mass."""
+    scene = Scene.from_toml("scenes/fig12a.toml").replace(cells=128, t_end=4.0, output_times=())
+    r = solve(scene.replace(output_times=tuple(np.linspace(0.05, 3.95, 40))))
+    on_body = r.q1.sum(axis=-1) * (2.0 * np.pi / scene.cells)
+    shed = np.array([r.shed["shed_mass"][r.shed["shed_t"] <= t].sum() for t in r.t])
+    assert shed[-1] > 0.05 * r.summary["mass_initial"]  # it sheds (5.4 % by t = 4), through many snapshots
+    assert len(np.unique(shed)) > 10
+    assert np.max(np.abs(on_body + shed - r.summary["mass_initial"])) < 1e-13 * r.summary["mass_initial"]
