@@ -20,7 +20,7 @@ from sympy.printing.precedence import PRECEDENCE
 from derivation.program import Program
 from derivation.special import SCIPY_NAMES
 
-NOTEBOOKS = ("geometry", "gravity", "statics", "balance", "kernels", "shallow_water")
+NOTEBOOKS = ("geometry", "gravity", "statics", "balance", "kernels", "shallow_water", "units", "particles")
 # Manufactured solutions serve only the tests and reports: generated outside the runtime package.
 VERIFICATION_NOTEBOOKS = ("mms", "mixture_mms")
 ROOT = pathlib.Path(__file__).resolve().parent.parent

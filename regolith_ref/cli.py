@@ -18,6 +18,7 @@ import threading
 import numpy as np
 
 from regolith_ref import __version__
+from regolith_ref._generated import units
 from regolith_ref.body import MU_E_MAX, MU_E_MIN, Body
 from regolith_ref.scene import OMEGA_MAX
 
@@ -58,6 +59,9 @@ def _parser():
     analyze.add_argument("--delta-deg", help="basal friction angle δ in degrees, [0, 90)")
     analyze.add_argument("--omega", help="non-dimensional rotation rate ω, either sign")
     analyze.add_argument("--nu", help="surface angle ν in radians (needs --omega)")
+    analyze.add_argument("--a-m", help="linear eccentricity a in metres (with --areal-density: the scales of §2.4)")
+    analyze.add_argument("--areal-density", help="the body's mass per unit area ρ_E in kg m⁻² (with --a-m)")
+    analyze.add_argument("--period-s", help="spin period in seconds, instead of --omega (needs --a-m, --areal-density)")
     analyze.add_argument("--json", action="store_true", help="one JSON object on stdout")
     run = commands.add_parser("run", help="evolve a scene (§4) and write result.npz, summary.json, deposit.png "
                               "(and mixture.png for a [mixture] scene, §5)")
@@ -87,8 +91,11 @@ def analyze(args):
         "--delta-deg", args.delta_deg, "a number of degrees in [0, 90)", lambda v: 0.0 <= v < 90.0)
     omega = None if args.omega is None else _number(
         "--omega", args.omega, f"a number in [{-OMEGA_MAX:g}, {OMEGA_MAX:g}]", lambda v: abs(v) <= OMEGA_MAX)
+    physical = _physical_body(args, mu_e)
+    if physical and "omega" in physical:
+        omega = physical["omega"]
     if args.nu is not None and omega is None:
-        raise UsageError("--nu needs --omega (the fields at ν depend on the rotation rate)")
+        raise UsageError("--nu needs --omega or --period-s (the fields at ν depend on the rotation rate)")
     nu = None if args.nu is None else _number("--nu", args.nu, "a finite number of radians", lambda v: True)
 
     body = Body(mu_e)
@@ -100,11 +107,48 @@ def analyze(args):
                    nu_c_minus=band.nu_c_minus, nu_c_plus=band.nu_c_plus)
     if omega is not None:
         out.update(omega=omega, regime=body.regime(omega, 0.0 if delta is None else delta))
+    if physical:
+        out.update(_scales(mu_e, omega, physical))
     if nu is not None:
         u_minus, u_plus = body.lift_off(nu, omega)
         out.update(nu=nu, b1=float(body.b1(nu, omega)), b2=float(body.b2(nu, omega)),
                    psi_static=float(body.psi(nu, omega)),
                    u_lift_minus=_finite_or_none(u_minus), u_lift_plus=_finite_or_none(u_plus))
+    return out
+
+
+def _physical_body(args, mu_e):
+    """--a-m, --areal-density and --period-s, checked: {} when none is given."""
+    if args.period_s is not None and args.omega is not None:
+        raise UsageError("--omega and --period-s are exclusive: give the rate non-dimensional or as a period")
+    if args.a_m is None and args.areal_density is None and args.period_s is None:
+        return {}
+    for flag, value in (("--a-m", args.a_m), ("--areal-density", args.areal_density)):
+        if value is None:
+            raise UsageError(f"{flag} is required with --a-m, --areal-density or --period-s (the scales of §2.4 "
+                             "need the body's size and areal density)")
+    out = {"a_m": _number("--a-m", args.a_m, "a length in metres in (0, 1e12]", lambda v: 0 < v <= 1e12),
+           "areal_density": _number("--areal-density", args.areal_density, "a density in kg m⁻² in (0, 1e15]",
+                                    lambda v: 0 < v <= 1e15)}
+    if args.period_s is not None:
+        out["period_s"] = _number("--period-s", args.period_s, "a time in seconds in (0, 1e15]", lambda v: 0 < v <= 1e15)
+        omega = float(units.omega_of_period(out["period_s"], mu_e, out["areal_density"], out["a_m"]))
+        if not abs(omega) <= OMEGA_MAX:
+            raise UsageError(f"--period-s {args.period_s} gives omega = {omega:.6g}, outside "
+                             f"[{-OMEGA_MAX:g}, {OMEGA_MAX:g}]")
+        out["omega"] = omega
+    return out
+
+
+def _scales(mu_e, omega, physical):
+    """The scales of §2.4 for the body of ``physical`` and, at a rate ω, its spin."""
+    a, rho = physical["a_m"], physical["areal_density"]
+    out = {"a_m": a, "areal_density_kg_m2": rho, "gravity_scale_m_s2": float(units.gravity_scale(mu_e, rho)),
+           "time_scale_s": float(units.time_scale(mu_e, rho, a)),
+           "velocity_scale_m_s": float(units.velocity_scale(mu_e, rho, a))}
+    if omega is not None:
+        out["omega_rad_s"] = float(units.rate_of_omega(omega, mu_e, rho, a))
+        out["period_s"] = float(units.period_of_omega(abs(omega), mu_e, rho, a)) if omega != 0 else None
     return out
 
 
@@ -124,6 +168,10 @@ _MEANING = {
     "b1": "normal effective gravity", "b2": "tangential effective gravity",
     "psi_static": "ψ at rest (P11(0) = −ψh)", "u_lift_minus": "retrograde lift-off velocity",
     "u_lift_plus": "prograde lift-off velocity",
+    "a_m": "linear eccentricity a (m): unit of length", "areal_density_kg_m2": "areal density ρ_E (kg m⁻²)",
+    "gravity_scale_m_s2": "b = 3πeρ_E G/2 (m s⁻²) (2.22)", "time_scale_s": "√(a/b) (s): unit of time",
+    "velocity_scale_m_s": "√(ba) (m s⁻¹): unit of velocity", "omega_rad_s": "spin rate Ω = ω√(b/a) (rad s⁻¹)",
+    "period_s": "spin period 2π/|Ω| (s)",
 }
 
 

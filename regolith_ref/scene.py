@@ -15,6 +15,7 @@ import tomllib
 from regolith_ref.body import MU_E_MAX, MU_E_MIN
 from regolith_ref.grid import cell_centres
 from regolith_ref.initial import vertical_extent
+from regolith_ref.units import KEYS as PHYSICAL_KEYS, Units
 
 # The coarsest grid. Below it a wet/dry front is about one cell wide and the near-empty front
 # cell's KT face velocity (ū ≈ 40 at N = 16) collapses the time step: N = 16 takes Δt down to
@@ -89,6 +90,9 @@ class Scene:
     max_steps: int = 200_000
     # The largest memory its snapshots may take (``snapshot_bytes``), in GB: a larger scene is refused.
     max_snapshot_gb: float = 4.0
+    # The physical form the scene was given in (metres, seconds; regolith_ref.units): omega and
+    # epsilon are then the values it implies (2.26), and the summary adds seconds and metres.
+    units: Units | None = None
 
     def __post_init__(self):
         for name in ("cells", "max_steps"):  # a NumPy integer (np.int64(64), an array's element) is an int
@@ -154,17 +158,19 @@ class Scene:
                     values["mixture"] = _mixture(entries)
                 continue
             for key, name in keys.items():
-                if key in entries:
+                if key in entries and name is not None:
                     values[name] = entries[key]
+        values.update(_physical(mapping))
         if "preset" in values:  # the preset's knobs, under those the scene gives itself
             values = {**_preset(values["preset"]), **values}
         return cls(**values)
 
 
 _TABLES = {
-    "body": {"mu_e": "mu_e"},
-    "rotation": {"omega": "omega"},
-    "regolith": {"delta_deg": "delta_deg", "phi_deg": "phi_deg", "epsilon": "epsilon"},
+    "body": {"mu_e": "mu_e", **{k: None for k in PHYSICAL_KEYS["body"]}},
+    "rotation": {"omega": "omega", **{k: None for k in PHYSICAL_KEYS["rotation"]}},
+    "regolith": {"delta_deg": "delta_deg", "phi_deg": "phi_deg", "epsilon": "epsilon",
+                 **{k: None for k in PHYSICAL_KEYS["regolith"]}},
     "initial": {"kind": "kind", "H": "H", "nu0": "nu0", "amplitude": "amplitude", "width": "width",
                 "base": "base"},
     "numerics": {"cells": "cells", "t_end": "t_end", "cfl": "cfl", "limiter": "limiter", "theta": "theta",
@@ -175,7 +181,56 @@ _TABLES = {
     "output": {"times": "output_times"},
     "mixture": {"small_fraction": "small_fraction", "eta": "eta"},
 }
-_KEY = {name: f"{table}.{key}" for table, keys in _TABLES.items() for key, name in keys.items()}
+_KEY = {name: f"{table}.{key}" for table, keys in _TABLES.items() for key, name in keys.items() if name}
+# Each non-dimensional key and the physical keys it excludes (regolith_ref.units).
+_EXCLUSIVE = {"rotation.omega": ("rotation.period_s", "rotation.omega_rad_s"), "regolith.epsilon": ("regolith.depth_m",),
+              "rotation.period_s": ("rotation.omega_rad_s",)}
+
+
+def _physical(mapping):
+    """omega, epsilon and units of a scene given in metres and seconds, or nothing; mixing the
+    two forms is an error naming both keys."""
+    keys = {f"{table}.{key}": value for table, entries in mapping.items() for key, value in entries.items()}
+    given = {k: v for k, v in keys.items() if k.split(".")[0] in PHYSICAL_KEYS
+             and k.split(".")[1] in PHYSICAL_KEYS[k.split(".")[0]]}
+    if not given:
+        return {}
+    for key, others in _EXCLUSIVE.items():
+        for other in others:
+            if key in keys and other in keys:
+                how = "the spin as a period or as a rate" if key == "rotation.period_s" else \
+                    "the scene non-dimensional (rotation.omega, regolith.epsilon) or in metres and seconds"
+                raise SceneError(f"{key} and {other} are exclusive: give {how}, not both")
+    for key in ("rotation.omega", "regolith.epsilon"):
+        if key in keys:
+            raise SceneError(f"{key} and {sorted(given)[0]} are exclusive: give the scene non-dimensional "
+                             "or in metres and seconds, not both")
+    needed = ["body.linear_eccentricity_m", "body.areal_density_kg_m2", "rotation.period_s or rotation.omega_rad_s",
+              "regolith.depth_m"]
+    missing = [k for k in needed if not any(part in given for part in k.split(" or "))]
+    if missing:
+        raise SceneError(f"{missing[0]} is required in a scene given in metres and seconds (with "
+                         f"{sorted(given)[0]}): {', '.join(needed)}")
+    for key, value in given.items():
+        lo, hi, lo_open = _PHYSICAL_RANGES[key]
+        _number(key, value, lo, hi, lo_open=lo_open)
+    a = given["body.linear_eccentricity_m"]
+    _number("regolith.depth_m", given["regolith.depth_m"], 0.0, 0.1 * a, lo_open=True)
+    units = Units(**{k.split(".")[1]: float(v) for k, v in given.items()})
+    mu_e = mapping["body"].get("mu_e", Scene.mu_e)
+    _number("body.mu_e", mu_e, MU_E_MIN, MU_E_MAX)
+    omega = units.omega(mu_e)
+    if not abs(omega) <= OMEGA_MAX:
+        rate = next(k for k in given if k.startswith("rotation."))
+        raise SceneError(f"{rate} = {given[rate]!r} gives rotation.omega = {omega:.6g}, outside "
+                         f"[{-OMEGA_MAX:g}, {OMEGA_MAX:g}]")
+    return {"omega": omega, "epsilon": units.epsilon, "units": units}
+
+
+# The physical keys' ranges (lo, hi, lo open): far beyond any body, yet finite; depth_m ≤ 0.1 a (ε ≤ 0.1).
+_PHYSICAL_RANGES = {"body.linear_eccentricity_m": (0.0, 1e12, True), "body.areal_density_kg_m2": (0.0, 1e15, True),
+                    "rotation.period_s": (0.0, 1e15, True), "rotation.omega_rad_s": (-1e3, 1e3, False),
+                    "regolith.depth_m": (0.0, 1e11, True)}
 
 
 def _initial(entries):
@@ -290,11 +345,23 @@ def _validate(scene):
         raise SceneError(f"numerics.max_snapshot_gb = {scene.max_snapshot_gb:g}: the snapshots would take about "
                          f"{gigabytes:.3g} GB ({len(scene.times)} output times x numerics.cells = {scene.cells}); "
                          "ask for fewer output.times or cells, or raise numerics.max_snapshot_gb")
+    if scene.units is not None:
+        _consistent(scene)
     if scene.mixture is not None:
         if not isinstance(scene.mixture, Mixture):
             raise SceneError("mixture must be a Mixture")
         _number("mixture.small_fraction", scene.mixture.small_fraction, 0.0, 1.0)
         _number("mixture.eta", scene.mixture.eta, 0.0, 1.0)
+
+
+def _consistent(scene):
+    """A scene built with ``units`` carries the ω and ε they imply (``Units.omega``, ``epsilon``)."""
+    if not isinstance(scene.units, Units):
+        raise SceneError("units must be a regolith_ref.units.Units")
+    for name, implied in (("omega", scene.units.omega(scene.mu_e)), ("epsilon", scene.units.epsilon)):
+        if getattr(scene, name) != implied:
+            raise SceneError(f"{_KEY[name]} = {getattr(scene, name)!r} differs from {implied!r}, what the scene's "
+                             f"physical form implies: give one form (or replace units too)")
 
 
 def _snapshot_bytes(scene):

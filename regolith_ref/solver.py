@@ -13,6 +13,7 @@ from regolith_ref.grid import build_grid
 from regolith_ref.scene import Scene
 from regolith_ref.state import State
 from regolith_ref.stepper import Stepper
+from regolith_ref import units
 
 
 def solve(scene, source=None, initial_state=None, progress=None):
@@ -33,6 +34,9 @@ def solve(scene, source=None, initial_state=None, progress=None):
     if source is not None and not callable(source):
         raise TypeError(f"source must be a function (nu, t) -> (s1, s2) (got {type(source).__name__})")
     results = runner(scenes, source, states, progress).run()
+    for scene_b, result in zip(scenes, results):
+        if scene_b.units is not None:  # a scene in metres and seconds: its times and lengths in them too
+            result.summary.update(units.summary(scene_b, result.summary))
     return results[0] if single else results
 
 

@@ -132,7 +132,8 @@ def test_moving_cells_are_not_judged():
 
 
 SCENES = sorted((pathlib.Path(__file__).resolve().parent.parent / "scenes").glob("*.toml"))
-STOPPING_AT_256 = {"fig11a", "fig11b", "fig13b", "fig14a", "fig14b", "fig17a", "fig18a", "fig19"}
+STOPPING_AT_256 = {"fig11a", "fig11b", "fig13b", "fig14a", "fig14b", "fig17a", "fig18a", "fig19",
+                   "table1_omega032", "table1_omega075"}  # ω = 0.75, δ = 4°: inside the static band, held at t = 0
 
 
 @pytest.mark.parametrize("path", SCENES, ids=lambda p: p.stem)

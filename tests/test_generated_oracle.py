@@ -64,6 +64,12 @@ BASE = {
     # derivation/shallow_water.py: depths either side of a dam, behind its shock, ξ = x/t
     "h_tol": _floats(1e-12, 1e-3), "xi": _floats(-10.0, 10.0), "h_l": _floats(1e-6, 10.0),
     "h_r": _floats(1e-6, 10.0), "h_m": _floats(1e-6, 10.0),
+    # derivation/units.py, particles.py: a body in metres and seconds, a grain's position (units of a)
+    "rho_e": _floats(1.0, 1e12), "a_m": _floats(1e-3, 1e9), "Omega": _floats(-1.0, 1.0),
+    "period_s": _floats(1e-3, 1e9), "depth_m": _floats(1e-6, 1e6),
+    # |y| ≥ 0.1, so μ ≥ 0.1: grains lie outside the body (μ ≥ μ_E) and acosh((r₁ + r₂)/2) loses
+    # digits as μ → 0 (4e-5 relative at μ = 1e-6); on the focal segment μ = 0 ν is two-valued
+    "x": _floats(-3.0, 3.0), "y": st.one_of(_floats(0.1, 3.0), _floats(-3.0, -0.1)), "vx": _floats(-10.0, 10.0), "vy": _floats(-10.0, 10.0),
 }
 # δ = 0 makes f^± = sc·ω_th²/sc, 0/0 on the axes: Body never evaluates the bounds there.
 OVERRIDES = {"static_bound_upper": {"tan_delta": _floats(1e-8, 3.0)},

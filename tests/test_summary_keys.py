@@ -6,6 +6,7 @@ import pathlib
 from regolith_ref import Scene, solve
 from regolith_ref.result import MIXTURE_SUMMARY, PLOTTABLE_KEYS, SUMMARY, SUMMARY_KEYS
 from regolith_ref.scene import Mixture
+from regolith_ref.units import PHYSICAL_SUMMARY, Units
 
 README = (pathlib.Path(__file__).resolve().parent.parent / "README.md").read_text()
 
@@ -19,11 +20,17 @@ def test_a_mixture_run_adds_exactly_the_listed_mixture_keys():
     assert set(solve(s).summary) == set(SUMMARY) | set(MIXTURE_SUMMARY)
 
 
+def test_a_physical_run_adds_exactly_the_listed_physical_keys():
+    units = Units(1000.0, 2.6e6, 4.0, period_s=22576.0)
+    s = Scene(cells=32, t_end=0.5, units=units, omega=units.omega(0.4), epsilon=units.epsilon)
+    assert set(solve(s).summary) == set(SUMMARY) | set(PHYSICAL_SUMMARY)
+
+
 def test_the_sweep_columns_and_plots_come_from_the_same_list():
     assert set(SUMMARY_KEYS) <= set(SUMMARY) and set(PLOTTABLE_KEYS) == (set(SUMMARY) | set(MIXTURE_SUMMARY)) - {
         "stop_reason"}
 
 
 def test_the_readme_names_every_summary_key():
-    missing = [key for key in {**SUMMARY, **MIXTURE_SUMMARY} if f"`{key}`" not in README]
+    missing = [key for key in {**SUMMARY, **MIXTURE_SUMMARY, **PHYSICAL_SUMMARY} if f"`{key}`" not in README]
     assert not missing, missing

@@ -1,0 +1,93 @@
+# %% [markdown]
+# # The discrete-element cross-check (§6): a grain in the co-rotating frame
+#
+# A grain of mass m at r = (x, y) in the body's equatorial plane, moving with v in the frame
+# that turns with the body at Ω = Ω k̂, feels the body's surface gravity (2.4), the centrifugal
+# force −mΩ×(Ω×r) and the Coriolis force −2mΩ×v (2.2), (2.3). Per unit mass and in metres and
+# seconds this is a field linear in r and v; its coefficients are what LAMMPS is given. Grains
+# are then mapped back to the continuum by the elliptic coordinates (μ, ν) of their positions,
+# the inverse of (2.10), and their velocity along the surface, ĝ₂·v.
+
+# %%
+import sympy as sp
+
+from derivation.algebra import vanishes
+from derivation.geometry import mu, nu
+from derivation.gravity import A1, A2, b1, b2, omega
+from derivation.units import G, a_m, b, eccentricity, mu_e, omega_of_rate, rho_e
+
+x, y, vx, vy = sp.symbols("x y vx vy", real=True)
+Omega = sp.Symbol("Omega", real=True)
+rate = sp.Matrix([0, 0, Omega])
+r3 = sp.Matrix([x, y, 0])
+v3 = sp.Matrix([vx, vy, 0])
+
+# %% [markdown]
+# ## The acceleration (2.2)–(2.4) and its coefficients
+# b₀ = −(3πe/2a)ρ_E G A·r (2.4), A = diag(A₁, A₂) (2.5); with Ω = ω√(b/a) (2.26) the field is
+# a = (k_x x + 2Ω v_y, k_y y − 2Ω v_x), k_x = (b/a)(ω² − A₁), k_y = (b/a)(ω² − A₂).
+
+# %%
+gravity_body = -(3 * sp.pi * eccentricity / (2 * a_m)) * rho_e * G * sp.diag(A1, A2, 0) * r3  # (2.4)
+acceleration = gravity_body - rate.cross(rate.cross(r3)) - 2 * rate.cross(v3)  # (2.2), (2.3)
+rate_of_omega = sp.solve(sp.Eq(omega_of_rate, omega), Omega)[0]  # (2.26) inverted
+k_x = sp.simplify(acceleration[0].subs(Omega, rate_of_omega).diff(x))
+k_y = sp.simplify(acceleration[1].subs(Omega, rate_of_omega).diff(y))
+two_Omega = 2 * rate_of_omega
+field = sp.Matrix([k_x * x + two_Omega * vy, k_y * y - two_Omega * vx])
+assert sp.simplify(acceleration[:2, 0].subs(Omega, rate_of_omega) - field) == sp.zeros(2, 1)
+assert acceleration[2] == 0, "the motion stays in the equatorial plane"
+assert sp.simplify(k_x - b / a_m * (omega**2 - A1)) == 0 and sp.simplify(k_y - b / a_m * (omega**2 - A2)) == 0
+
+# %% [markdown]
+# On the body (r = a(cosh μ_E cos ν, sinh μ_E sin ν), v = 0) the field's normal and tangential
+# components are b times the model's b₁ (3.2) and b₂ (3.7): the grains feel the solver's gravity.
+
+# %%
+on_surface = {x: a_m * sp.cosh(mu_e) * sp.cos(nu), y: a_m * sp.sinh(mu_e) * sp.sin(nu), vx: 0, vy: 0}
+sqrt_g_e = sp.sqrt(sp.sinh(mu_e) ** 2 + sp.sin(nu) ** 2)
+normal = sp.Matrix([sp.sinh(mu_e) * sp.cos(nu), sp.cosh(mu_e) * sp.sin(nu)]) / sqrt_g_e
+tangent = sp.Matrix([-sp.cosh(mu_e) * sp.sin(nu), sp.sinh(mu_e) * sp.cos(nu)]) / sqrt_g_e
+field_on_surface = field.subs(on_surface)
+for component, model in ((normal, b1), (tangent, b2)):
+    assert vanishes(sp.simplify((component.dot(field_on_surface) - b * model) / b).subs(mu_e, mu), mu, nu)
+
+# %% [markdown]
+# ## Elliptic coordinates of a point (2.10) inverted, lengths in units of a
+# With r₁, r₂ the distances to the foci (±1, 0): cosh μ = (r₁ + r₂)/2, and ν follows from
+# cos ν = x/cosh μ, sin ν = y/sinh μ as atan2(y cosh μ, x sinh μ) ∈ (−π, π].
+
+# %%
+r_1 = sp.sqrt((x + 1) ** 2 + y**2)
+r_2 = sp.sqrt((x - 1) ** 2 + y**2)
+at_point = {x: sp.cosh(mu) * sp.cos(nu), y: sp.sinh(mu) * sp.sin(nu)}
+assert vanishes(((x + 1) ** 2 + y**2).subs(at_point) - (sp.cosh(mu) + sp.cos(nu)) ** 2, mu, nu), "r₁ = cosh μ + cos ν"
+assert vanishes(((x - 1) ** 2 + y**2).subs(at_point) - (sp.cosh(mu) - sp.cos(nu)) ** 2, mu, nu), "r₂ = cosh μ − cos ν"
+# so (r₁ + r₂)/2 = cosh μ and √(cosh²μ − 1) = sinh μ (μ ≥ 0): written with C, S for these two,
+# every expression below is checked at C = cosh μ, S = sinh μ and exported with C, S of (x, y).
+C, S = sp.symbols("C S", positive=True)
+of_point = {C: (r_1 + r_2) / 2, S: sp.sqrt(((r_1 + r_2) / 2) ** 2 - 1)}
+of_coordinates = {C: sp.cosh(mu), S: sp.sinh(mu)}
+mu_of_point = sp.acosh((r_1 + r_2) / 2)
+nu_generic = sp.atan2(y * C, x * S)  # atan2(sinh μ cosh μ sin ν, sinh μ cosh μ cos ν) = ν
+
+# %% [markdown]
+# ## Velocity along the surface: u₂ = ĝ₂·v at the grain's (μ, ν) (2.11b), its sign the side
+# (towards +ν, prograde where ω > 0, as the solver's ledger counts it).
+
+# %%
+tangent_at = sp.Matrix([-sp.cosh(mu) * sp.sin(nu), sp.sinh(mu) * sp.cos(nu)]) / sp.sqrt(sp.sinh(mu) ** 2 + sp.sin(nu) ** 2)
+u2_generic = (-C * (y / S) * vx + S * (x / C) * vy) / sp.sqrt(S**2 + (y / S) ** 2)  # cos ν = x/C, sin ν = y/S
+assert vanishes(u2_generic.subs(of_coordinates).subs(at_point) - tangent_at.dot(sp.Matrix([vx, vy])), mu, nu)
+nu_of_point = nu_generic.subs(of_point)
+tangential_velocity = u2_generic.subs(of_point)
+
+EXPORTS = [
+    ("field_coefficients", (k_x, k_y, two_Omega), (omega, A1, A2, mu_e, rho_e, a_m),
+     "Co-rotating field a = (k_x x + 2Ω v_y, k_y y − 2Ω v_x) per unit mass, (2.2)–(2.4), (2.26): "
+     "returns (k_x, k_y) in s⁻² and 2Ω in rad s⁻¹."),
+    ("elliptic_mu", mu_of_point, (x, y), "Elliptic μ of the point (x, y) in units of a, (2.10) inverted."),
+    ("elliptic_nu", nu_of_point, (x, y), "Elliptic ν ∈ (−π, π] of the point (x, y) in units of a, (2.10) inverted."),
+    ("tangential_velocity", tangential_velocity, (x, y, vx, vy),
+     "u₂ = ĝ₂·v at the elliptic coordinates of (x, y) (units of a), (2.11b); > 0 towards +ν."),
+]
