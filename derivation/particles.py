@@ -82,7 +82,19 @@ assert vanishes(u2_generic.subs(of_coordinates).subs(at_point) - tangent_at.dot(
 nu_of_point = nu_generic.subs(of_point)
 tangential_velocity = u2_generic.subs(of_point)
 
+# %% [markdown]
+# ## The body's surface (2.10) and its outward unit normal ĝ₁ (2.11a), lengths in units of a
+# The DE body is lined by grains whose centres lie a radius inside the surface along ĝ₁.
+
+# %%
+surface_point = (sp.cosh(mu_e) * sp.cos(nu), sp.sinh(mu_e) * sp.sin(nu))  # (2.10) at μ = μ_E, a = 1
+surface_normal = (normal[0], normal[1])
+assert vanishes((surface_normal[0] ** 2 + surface_normal[1] ** 2 - 1).subs(mu_e, mu), mu, nu)
+assert vanishes((sp.Matrix(surface_point).diff(nu).dot(sp.Matrix(surface_normal))).subs(mu_e, mu), mu, nu)
+
 EXPORTS = [
+    ("surface_point", surface_point, (nu, mu_e), "The body's surface point (x, y) at ν in units of a, (2.10)."),
+    ("surface_normal", surface_normal, (nu, mu_e), "Outward unit normal ĝ₁ = g₁/√g on the body at ν, (2.11a)."),
     ("field_coefficients", (k_x, k_y, two_Omega), (omega, A1, A2, mu_e, rho_e, a_m),
      "Co-rotating field a = (k_x x + 2Ω v_y, k_y y − 2Ω v_x) per unit mass, (2.2)–(2.4), (2.26): "
      "returns (k_x, k_y) in s⁻² and 2Ω in rad s⁻¹."),

@@ -73,6 +73,12 @@ def _parser():
     equi.add_argument("scene", help="scene TOML file")
     equi.add_argument("--out", required=True, help="output folder")
     equi.add_argument("--force", action="store_true", help="replace an output folder this program wrote")
+    dem = commands.add_parser("dem", help="the discrete-element cross-check of §6 on LAMMPS (pip install \".[dem]\"); "
+                              "writes result.npz, summary.json, dem.png")
+    dem.add_argument("scene", help="scene TOML file in metres and seconds, with an optional [dem] table")
+    dem.add_argument("--out", required=True, help="output folder")
+    dem.add_argument("--json", action="store_true", help="also print the summary as JSON")
+    dem.add_argument("--force", action="store_true", help="replace an output folder this program wrote")
     sweep = commands.add_parser("sweep", help="run a grid of scenes; write sweep.csv, sweep.json and plots")
     sweep.add_argument("sweep", help="sweep TOML file (format: README, regolith_ref.sweep)")
     sweep.add_argument("--out", required=True, help="output folder; re-running into it resumes the sweep")
@@ -292,6 +298,28 @@ def run_equipotential(args):
     return 0
 
 
+def run_dem(args):
+    from regolith_ref.dem import figures, store
+    from regolith_ref.dem.run import DemError, parameters, run as run_dem_scene
+    from regolith_ref.dem.runtime import DemUnavailable, lammps_module
+
+    scene, folder = _scene_and_folder(args, "dem")
+    try:
+        parameters(scene)
+        lammps_module()
+    except (DemError, DemUnavailable) as error:
+        raise UsageError(str(error)) from None
+
+    def fill(path, result):
+        store.save(result, path)
+        figures.deposit_figure(result, path / "dem.png")
+
+    result = _write_output(args, "dem", folder, lambda: run_dem_scene(scene, progress=_progress_bar()), fill)
+    if args.json:
+        print(json.dumps(result.summary, allow_nan=False))
+    return 0
+
+
 def run_sweep(args):
     import os
 
@@ -346,6 +374,8 @@ def _dispatch(argv):
         return run_equipotential(args)
     if args.command == "sweep":
         return run_sweep(args)
+    if args.command == "dem":
+        return run_dem(args)
     out = analyze(args)
     print(json.dumps(out, allow_nan=False) if args.json else _table(out))
     return 0

@@ -30,6 +30,7 @@ FORMAT = 1
 WRITES = {
     "run": {"result.npz", "summary.json", "deposit.png", "mixture.png"},
     "equipotential": {"equipotential.npz"},
+    "dem": {"result.npz", "summary.json", "dem.png"},
     "sweep": {"grid.json", "points", "sweep.csv", "sweep.json", *(f"{key}.png" for key in PLOTTABLE_KEYS)},
 }
 

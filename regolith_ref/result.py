@@ -46,6 +46,47 @@ MIXTURE_SUMMARY = {
     "shed_fraction_small": "mass_shed_small / mass_small_initial",
     "shed_fraction_big": "mass_shed_big / mass_big_initial",
 }
+# A scene in metres and seconds (regolith_ref.units) adds these.
+PHYSICAL_SUMMARY = {
+    "length_scale_m": "the linear eccentricity a in m: the unit of length",
+    "depth_scale_m": "H₀ = εa in m: the unit of the vertical extent H",
+    "time_scale_s": "√(a/b) in s (2.21a): the unit of time",
+    "gravity_scale_m_s2": "b = 3πeρ_E G/2 in m s⁻² (2.22): the unit of acceleration",
+    "omega_rad_s": "the body's spin rate Ω = ω√(b/a) in rad s⁻¹ (2.26)",
+    "period_s": "the spin period 2π/|Ω| in s (null at Ω = 0)",
+    "t_final_s": "t_final in s",
+    "t_rest_s": "t_rest in s (null where t_rest is)",
+    "t_settle_1e-2_s": "t_settle_1e-2 in s (null where it is)",
+    "t_settle_1e-3_s": "t_settle_1e-3 in s (null where it is)",
+    "H_max_m": "H_max in m",
+}
+# The summary of a discrete-element run (``regolith dem``, regolith_ref.dem.run; §6); grains are
+# counted, H is H*(ν) of regolith_ref.dem.mapping.deposit (units of H₀, normalised by mass).
+DEM_SUMMARY = {
+    "grains_initial": "flowing grains at t = 0",
+    "grains_final": "flowing grains on the body at the end: grains_initial = grains_final + grains_shed exactly",
+    "wall_grains": "fixed grains lining the surface",
+    "grains_shed": "grains that rose above dem.shed_height_m (lift-off, §3.3), removed",
+    "grains_shed_prograde": "shed moving towards +ν (u₂ = ĝ₂·v > 0)",
+    "grains_shed_retrograde": "shed moving towards −ν (u₂ < 0)",
+    "shed_fraction": "grains_shed / grains_initial",
+    "shed_fraction_prograde": "grains_shed_prograde / grains_initial",
+    "shed_fraction_retrograde": "grains_shed_retrograde / grains_initial",
+    "t_final": "time the run ended (units of √(a/b))",
+    "t_final_s": "t_final in s",
+    "steps": "time steps of dem.dt_s",
+    "stop_reason": '"t_end" or "wall_limit" (dem.wall_limit_s)',
+    "moving_fraction": "fraction of the grains faster than 1e-2 √(ba) at the end",
+    "t_settle_1e-2": "time after which at most 1 % of the grains move (null if not reached)",
+    "t_settle_1e-2_s": "t_settle_1e-2 in s",
+    "H_max": "largest H* of the final deposit",
+    "nu_H_max": "ν of H_max (bin centre)",
+    "mu_gg": "inter-grain friction coefficient used (dem.mu_gg, default tan φ)",
+    "bins": "bins of ν (dem.bins)",
+    "bins_finest": "the sampling limit: most bins at least a grain wide everywhere, 2πa sinh μ_E / d",
+    "wall_s": "wall time of the LAMMPS steps and checks (s)",
+    "grain_steps_per_s": "flowing grains × steps per second of wall time",
+}
 # The first columns of a sweep's table, in this order (a contract of sweep.csv).
 SUMMARY_KEYS = ("mass_initial", "mass_final", "mass_shed", "shed_fraction", "t_final", "stopped",
                 "moving_fraction", "steps", "H_max", "nu_H_max")

@@ -93,6 +93,8 @@ class Scene:
     # The physical form the scene was given in (metres, seconds; regolith_ref.units): omega and
     # epsilon are then the values it implies (2.26), and the summary adds seconds and metres.
     units: Units | None = None
+    # The discrete-element system of ``regolith dem`` (regolith_ref.dem.params.DemParams), or None.
+    dem: object = None
 
     def __post_init__(self):
         for name in ("cells", "max_steps"):  # a NumPy integer (np.int64(64), an array's element) is an int
@@ -148,7 +150,7 @@ class Scene:
             if not isinstance(entries, dict):
                 raise SceneError(f"[{table}] must be a table")
             unknown = set(entries) - set(keys)
-            if unknown:
+            if unknown and table != "dem":
                 raise SceneError(f"unknown key {table}.{sorted(unknown)[0]}: allowed keys are {', '.join(keys)}")
             if table == "initial":
                 values["initial"] = _initial(entries)
@@ -156,6 +158,10 @@ class Scene:
             if table == "mixture":
                 if table in mapping:
                     values["mixture"] = _mixture(entries)
+                continue
+            if table == "dem":
+                if table in mapping:
+                    values["dem"] = _dem(entries)
                 continue
             for key, name in keys.items():
                 if key in entries and name is not None:
@@ -180,6 +186,7 @@ _TABLES = {
                 "shedding": "shedding"},
     "output": {"times": "output_times"},
     "mixture": {"small_fraction": "small_fraction", "eta": "eta"},
+    "dem": {},  # its keys: regolith_ref.dem.params.DemParams
 }
 _KEY = {name: f"{table}.{key}" for table, keys in _TABLES.items() for key, name in keys.items() if name}
 # Each non-dimensional key and the physical keys it excludes (regolith_ref.units).
@@ -263,6 +270,12 @@ def _preset(name):
     if not isinstance(name, str) or name not in PRESETS:
         raise SceneError(f"numerics.preset must be one of {', '.join(PRESETS)} (got {name!r})")
     return PRESETS[name]
+
+
+def _dem(entries):
+    from regolith_ref.dem.params import DemParams
+
+    return DemParams.from_dict(entries)
 
 
 def _mixture(entries):

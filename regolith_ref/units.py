@@ -7,22 +7,10 @@ lengths in metres to its non-dimensional summary.
 """
 
 from dataclasses import dataclass
-from regolith_ref._generated import units as scales
 
-# Every key a physical scene's summary adds, with its meaning (README lists them).
-PHYSICAL_SUMMARY = {
-    "length_scale_m": "the linear eccentricity a in m: the unit of length",
-    "depth_scale_m": "H₀ = εa in m: the unit of the vertical extent H",
-    "time_scale_s": "√(a/b) in s (2.21a): the unit of time",
-    "gravity_scale_m_s2": "b = 3πeρ_E G/2 in m s⁻² (2.22): the unit of acceleration",
-    "omega_rad_s": "the body's spin rate Ω = ω√(b/a) in rad s⁻¹ (2.26)",
-    "period_s": "the spin period 2π/|Ω| in s (null at Ω = 0)",
-    "t_final_s": "t_final in s",
-    "t_rest_s": "t_rest in s (null where t_rest is)",
-    "t_settle_1e-2_s": "t_settle_1e-2 in s (null where it is)",
-    "t_settle_1e-3_s": "t_settle_1e-3 in s (null where it is)",
-    "H_max_m": "H_max in m",
-}
+from regolith_ref._generated import units as scales
+from regolith_ref.result import PHYSICAL_SUMMARY  # noqa: F401  (the keys ``summary`` fills)
+
 # The scene keys of the physical form, by table, and the dataclass field each fills.
 KEYS = {"body": ("linear_eccentricity_m", "areal_density_kg_m2"), "rotation": ("period_s", "omega_rad_s"),
         "regolith": ("depth_m",)}

@@ -4,9 +4,9 @@ their meanings, and the README lists every one: they are part of the result form
 import pathlib
 
 from regolith_ref import Scene, solve
-from regolith_ref.result import MIXTURE_SUMMARY, PLOTTABLE_KEYS, SUMMARY, SUMMARY_KEYS
+from regolith_ref.result import DEM_SUMMARY, MIXTURE_SUMMARY, PHYSICAL_SUMMARY, PLOTTABLE_KEYS, SUMMARY, SUMMARY_KEYS
 from regolith_ref.scene import Mixture
-from regolith_ref.units import PHYSICAL_SUMMARY, Units
+from regolith_ref.units import Units
 
 README = (pathlib.Path(__file__).resolve().parent.parent / "README.md").read_text()
 
@@ -32,5 +32,5 @@ def test_the_sweep_columns_and_plots_come_from_the_same_list():
 
 
 def test_the_readme_names_every_summary_key():
-    missing = [key for key in {**SUMMARY, **MIXTURE_SUMMARY, **PHYSICAL_SUMMARY} if f"`{key}`" not in README]
+    missing = [key for key in {**SUMMARY, **MIXTURE_SUMMARY, **PHYSICAL_SUMMARY, **DEM_SUMMARY} if f"`{key}`" not in README]
     assert not missing, missing

@@ -4,7 +4,26 @@
 
 import numpy
 
-__all__ = ["field_coefficients", "elliptic_mu", "elliptic_nu", "tangential_velocity"]
+__all__ = ["surface_point", "surface_normal", "field_coefficients", "elliptic_mu", "elliptic_nu", "tangential_velocity"]
+
+
+def surface_point(nu, mu_e):
+    """The body's surface point (x, y) at ν in units of a, (2.10).
+
+    Operations: 6.
+    """
+    return (numpy.cos(nu)*numpy.cosh(mu_e), numpy.sin(nu)*numpy.sinh(mu_e))
+
+
+def surface_normal(nu, mu_e):
+    """Outward unit normal ĝ₁ = g₁/√g on the body at ν, (2.11a).
+
+    Operations: 14.
+    """
+    _x0 = numpy.sinh(mu_e)
+    _x1 = numpy.sin(nu)
+    _x2 = 1/numpy.sqrt(_x0**2 + _x1**2)
+    return (_x0*_x2*numpy.cos(nu), _x1*_x2*numpy.cosh(mu_e))
 
 
 def field_coefficients(omega, A1, A2, mu_e, rho_e, a_m):
