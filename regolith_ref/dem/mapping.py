@@ -4,6 +4,7 @@ H(ν) of a bin of ν, the side a grain moves to, the sampling limit the grain si
 import numpy as np
 
 from regolith_ref._generated import geometry, particles
+from regolith_ref.grid import cell_centres
 
 _SUB = 64  # ν points per bin for its arc length ∫ a√g dν
 
@@ -53,7 +54,11 @@ def finest_bins(mu_e, a, grain_diameter):
     return int(np.floor(2 * np.pi * a * float(geometry.sqrt_g(0.0, mu_e)) / grain_diameter))
 
 
-def coarsen(H, bins):
-    """A solver profile on N cells averaged onto ``bins`` bins (N a multiple of bins)."""
+def coarsen(H, bins, mu_e):
+    """A solver profile on N cells (N a multiple of ``bins``) onto ``bins`` bins, weighted by arc
+    length √g so that each bin keeps its mass ∫ H ds."""
     H = np.asarray(H)
-    return H.reshape(*H.shape[:-1], bins, H.shape[-1] // bins).mean(axis=-1)
+    n = H.shape[-1]
+    weights = geometry.sqrt_g(cell_centres(n), mu_e).reshape(bins, n // bins)
+    grouped = H.reshape(*H.shape[:-1], bins, n // bins)
+    return (grouped * weights).sum(axis=-1) / weights.sum(axis=-1)

@@ -23,8 +23,8 @@ from regolith_ref.settling import settling_time
 CHECK_STEPS = 100
 # A grain moves when faster than this fraction of the velocity scale √(ba) (2.21a).
 MOVING_SPEED = 1e-2
-# The box's margin beyond the major axis's end and the shedding height (f boundaries lose atoms).
-MARGIN_M = 500.0
+# The box's margin beyond the semi-axes and the shedding height (LAMMPS stops on a lost atom).
+MARGIN_M = 100.0
 
 
 class DemError(ValueError):
@@ -84,19 +84,19 @@ def run(scene, progress=None):
     t_unit = units.time_scale(mu_e)
     t_end = params.t_end if params.t_end is not None else scene.t_end
     system = build(mu_e, a, depth, params)
-    half_width = _reach(mu_e, a) + params.shed_height_m + MARGIN_M
-    sim = Simulation(system.wall, system.flow, system.diameters, params, field_coefficients(scene), half_width, mu_gg)
+    half_widths = [extent + params.shed_height_m + MARGIN_M for extent in _semi_axes(mu_e, a)]
+    sim = Simulation(system.wall, system.flow, system.diameters, params, field_coefficients(scene), half_widths, mu_gg)
     try:
         return _advance(scene, params, sim, system, t_unit, t_end, mu_gg, progress)
     finally:
         sim.close()
 
 
-def _reach(mu_e, a):
-    """The body's semi-major axis a cosh μ_E (2.9c), from the generated surface point at ν = 0."""
+def _semi_axes(mu_e, a):
+    """The body's semi-axes a cosh μ_E, a sinh μ_E (2.9c,d), from the generated surface points."""
     from regolith_ref._generated import particles
 
-    return a * float(particles.surface_point(0.0, mu_e)[0])
+    return a * float(particles.surface_point(0.0, mu_e)[0]), a * float(particles.surface_point(math.pi / 2, mu_e)[1])
 
 
 def _advance(scene, params, sim, system, t_unit, t_end, mu_gg, progress):

@@ -26,18 +26,19 @@ def field(scene):
 
 
 class Simulation:
-    """A LAMMPS instance holding ``wall`` (frozen) and ``flow`` grains under ``coefficients``
+    """A LAMMPS instance in the box ±``half_widths`` (x, y; its bins cost memory by area) holding
+    ``wall`` (frozen) and ``flow`` grains under ``coefficients``
     (k_x, k_y, 2Ω); ``run(steps)`` advances, ``state()`` reads ids, positions, velocities of the
     flowing grains, ``remove(ids)`` deletes grains."""
 
-    def __init__(self, wall, flow, diameters, params, coefficients, half_width, mu_gg):
+    def __init__(self, wall, flow, diameters, params, coefficients, half_widths, mu_gg):
         self.lmp = lmp = new_lammps()
         self.started = False
         d, D = params.grain_diameter_m, params.wall_diameter_m
         for line in (
             "units si", "dimension 2", "atom_style sphere", "atom_modify map array", "boundary f f p",
             "comm_modify vel yes", "newton off",
-            f"region box block {-half_width} {half_width} {-half_width} {half_width} -0.5 0.5",
+            f"region box block {-half_widths[0]!r} {half_widths[0]!r} {-half_widths[1]!r} {half_widths[1]!r} -0.5 0.5",
             "create_box 2 box",
         ):
             lmp.command(line)
