@@ -62,3 +62,29 @@ def coarsen(H, bins, mu_e):
     weights = geometry.sqrt_g(cell_centres(n), mu_e).reshape(bins, n // bins)
     grouped = H.reshape(*H.shape[:-1], bins, n // bins)
     return (grouped * weights).sum(axis=-1) / weights.sum(axis=-1)
+
+
+def l1_distance(H, reference, lengths):
+    """Σ|H − H_ref| ℓ / Σ H_ref ℓ over the bins (ℓ their arc lengths): the deposits' relative L1 distance."""
+    return float(np.sum(np.abs(H - reference) * lengths) / np.sum(reference * lengths))
+
+
+def asymmetry(H, lengths, axis):
+    """Coriolis asymmetry of a deposit gathered at the ends of ``axis`` ("minor": ν = π/2, 3π/2;
+    "major": ν = 0, π): the mass (∫H ds) on the prograde sides, ν in (ν_k, ν_k + π/2), and on the
+    retrograde sides, (ν_k − π/2, ν_k), as fractions of the whole, and the crests' mean offset
+    from the axis ends, ν(H_max near ν_k) − ν_k, in radians (> 0: shifted prograde)."""
+    bins = len(H)
+    nu = 0.5 * (bin_edges(bins)[:-1] + bin_edges(bins)[1:])
+    ends = (np.pi / 2, 3 * np.pi / 2) if axis == "minor" else (0.0, np.pi)
+    mass = H * lengths
+    pro = retro = 0.0
+    offsets = []
+    for end in ends:
+        rel = np.mod(nu - end + np.pi, 2 * np.pi) - np.pi  # ν − ν_k in (−π, π]
+        pro += mass[(rel > 0) & (rel < np.pi / 2)].sum()
+        retro += mass[(rel < 0) & (rel > -np.pi / 2)].sum()
+        near = np.abs(rel) < np.pi / 2
+        offsets.append(rel[near][np.argmax(H[near])])
+    total = mass.sum()
+    return float(pro / total), float(retro / total), float(np.mean(offsets))

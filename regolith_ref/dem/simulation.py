@@ -25,6 +25,16 @@ def field(scene):
     return float(kx), float(ky), float(two_omega)
 
 
+def contact_commands(params, mu_gg):
+    """Hookean contacts with history: k_n, the normal damping that gives the restitution e_gg,
+    k_t, the tangential damping as a fraction of the normal one, friction μ_gg; neighbours by size."""
+    return ("pair_style granular",
+            f"pair_coeff * * hooke {params.kn_N_m!r} {params.restitution!r} tangential linear_history "
+            f"{params.kt_N_m!r} {params.tangential_damping!r} {mu_gg!r} damping coeff_restitution",
+            f"neighbor {0.3 * params.grain_diameter_m!r} multi",
+            f"neigh_modify delay 0 every 1 check yes exclude type {WALL} {WALL}")
+
+
 class Simulation:
     """A LAMMPS instance in the box ±``half_widths`` (x, y; its bins cost memory by area) holding
     ``wall`` (frozen) and ``flow`` grains under ``coefficients``
@@ -34,7 +44,7 @@ class Simulation:
     def __init__(self, wall, flow, diameters, params, coefficients, half_widths, mu_gg):
         self.lmp = lmp = new_lammps()
         self.started = False
-        d, D = params.grain_diameter_m, params.wall_diameter_m
+        D = params.wall_diameter_m
         for line in (
             "units si", "dimension 2", "atom_style sphere", "atom_modify map array", "boundary f f p",
             "comm_modify vel yes", "newton off",
@@ -49,10 +59,7 @@ class Simulation:
         for line in (
             f"set type {WALL} diameter {D!r}", f"set type {WALL} mass {params.grain_mass_kg!r}",
             f"group flow type {FLOW}", f"group wall type {WALL}",
-            "pair_style granular",
-            f"pair_coeff * * hooke {params.kn_N_m!r} {params.restitution!r} tangential linear_history "
-            f"{params.kt_N_m!r} {params.tangential_damping!r} {mu_gg!r} damping coeff_restitution",
-            f"neighbor {0.3 * d!r} multi", f"neigh_modify delay 0 every 1 check yes exclude type {WALL} {WALL}",
+            *contact_commands(params, mu_gg),
             f"variable fx atom mass*({kx!r}*x+{two_omega!r}*vy)",
             f"variable fy atom mass*({ky!r}*y-{two_omega!r}*vx)",
             "fix move flow nve/sphere disc", "fix field flow addforce v_fx v_fy 0.0",

@@ -73,3 +73,21 @@ def test_coarsening_keeps_the_mass_of_a_solver_profile():
     coarse_mass = np.sum(coarse * geometry.sqrt_g(nu, 0.4).reshape(64, 4).sum(axis=1))
     assert coarse_mass == pytest.approx(fine_mass, rel=1e-13)
     assert not np.allclose(coarse, 1.0)
+
+
+def test_asymmetry_is_zero_for_a_symmetric_deposit_and_signed_for_a_shifted_one():
+    """H = 1 + cos 2(ν − π/2 − s): crests at the minor axis ends shifted by s; s = 0 splits the
+    mass evenly, s > 0 puts more on the prograde sides and offsets the crests by s (to a bin)."""
+    bins = 128
+    nu = 0.5 * (mapping.bin_edges(bins)[:-1] + mapping.bin_edges(bins)[1:])
+    lengths = np.ones(bins)
+    pro, retro, offset = mapping.asymmetry(1 + np.cos(2 * (nu - np.pi / 2)), lengths, "minor")
+    assert pro == pytest.approx(retro, abs=1e-12) and abs(offset) <= np.pi / bins
+    pro, retro, offset = mapping.asymmetry(1 + np.cos(2 * (nu - np.pi / 2 - 0.2)), lengths, "minor")
+    assert pro > retro + 0.05 and offset == pytest.approx(0.2, abs=np.pi / bins)
+
+
+def test_l1_distance_is_zero_only_for_the_same_deposit():
+    lengths = mapping.bin_lengths(0.4, 1000.0, 32)
+    H = np.linspace(0.5, 1.5, 32)
+    assert mapping.l1_distance(H, H, lengths) == 0.0 and mapping.l1_distance(H + 0.1, H, lengths) > 0.05
