@@ -153,9 +153,18 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--reuse", action="store_true", help="read back the runs kept in reports/data/dem/")
     parser.add_argument("--full-wall-s", type=float, default=600.0, help="wall-time cap of the full-size run")
+    parser.add_argument("--only", choices=("small", "full"), help="run only these DE runs (keep them; no report)")
     args = parser.parse_args(argv)
     DATA.mkdir(parents=True, exist_ok=True)
     FIGURES.mkdir(parents=True, exist_ok=True)
+    if args.only:
+        for panel, name, omega, delta, mu_gg in CASES:
+            sizes = [(a, None) for a in SMALL] if args.only == "small" else \
+                ([(1000.0, args.full_wall_s)] if panel == "c" else [])
+            for a, limit in sizes:
+                de_run(f"fig22{panel}_a{a:g}", scene_for(name, a, mu_gg, T_END, limit), reuse=True)
+                print(f"fig22{panel}_a{a:g} done", flush=True)
+        return
     heap = heap_curve(args.reuse)
     heap_figure(heap, FIGURES / "heap.png")
     rows = []

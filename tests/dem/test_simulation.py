@@ -180,3 +180,27 @@ def test_without_lammps_dem_exits_2_naming_the_extra(tmp_path, capsys, monkeypat
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and '.[dem]' in err[0], err
     assert not (tmp_path / "out").exists()
+
+
+def test_regolith_dem_writes_its_folder_atomically_and_refuses_to_overwrite(tmp_path, capsys):
+    """`regolith dem` on a small body writes result.npz, summary.json, dem.png and the marker; the
+    summary is the run's (grains conserved); a second run without --force exits 2, with it replaces."""
+    from regolith_ref.cli import main
+
+    period = float(scales.period_of_omega(0.32, 0.4, 2.6e6, 30.0))
+    path = tmp_path / "small.toml"
+    path.write_text(f"[body]\nmu_e = 0.4\nlinear_eccentricity_m = 30.0\nareal_density_kg_m2 = 2.6e6\n"
+                    f"[rotation]\nperiod_s = {period!r}\n[regolith]\ndelta_deg = 4.0\ndepth_m = 2.0\n"
+                    '[initial]\nkind = "uniform"\n[numerics]\ncells = 64\nt_end = 0.2\n'
+                    "[dem]\nwall_diameter_m = 4.0\nwall_spacing_m = 0.45\nbins = 16\n")
+    out = tmp_path / "out"
+    assert main(["dem", str(path), "--out", str(out), "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert {p.name for p in out.iterdir()} == {".regolith-output", "result.npz", "summary.json", "dem.png"}
+    assert json.loads((out / "summary.json").read_text()) == summary
+    assert summary["grains_final"] + summary["grains_shed"] == summary["grains_initial"]
+    with np.load(out / "result.npz") as saved:
+        assert saved["H"].shape == (len(saved["t"]), 16) and saved["grains"][0] == summary["grains_initial"]
+    assert main(["dem", str(path), "--out", str(out)]) == 2
+    assert "--force" in capsys.readouterr().err
+    assert main(["dem", str(path), "--out", str(out), "--force"]) == 0
