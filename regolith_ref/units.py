@@ -3,13 +3,12 @@
 The solver works in the non-dimensional units of §2.4; ``Units`` holds the physical form a scene
 may be given in instead, and turns it into ω (2.26) and ε = H₀/a with the scales of
 ``_generated.units`` (b (2.22), √(a/b) (2.21a)). ``summary`` adds a run's times in seconds and
-lengths in metres to its non-dimensional summary.
+lengths in metres to its non-dimensional summary (the keys: ``result.PHYSICAL_SUMMARY``).
 """
 
 from dataclasses import dataclass
 
 from regolith_ref._generated import units as scales
-from regolith_ref.result import PHYSICAL_SUMMARY  # noqa: F401  (the keys ``summary`` fills)
 
 # The scene keys of the physical form, by table, and the dataclass field each fills.
 KEYS = {"body": ("linear_eccentricity_m", "areal_density_kg_m2"), "rotation": ("period_s", "omega_rad_s"),

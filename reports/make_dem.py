@@ -36,17 +36,21 @@ SMALL = (100.0, 250.0)
 T_END = 10.0
 BINS = 64
 HEAP_MU = (0.0699, 0.2, 0.35, 0.5, 0.577, 0.8)
+# Case (a) at a = 100 m with one thing changed: a smoother lining (bumps of 1.4° instead of 6.5°),
+# monodisperse grains (the jam that the size spread removes).
+VARIANTS = [("smooth", "a smoother lining: 20 m grains 0.5 m apart", {"wall_spacing_m": 0.5}),
+            ("mono", "monodisperse grains (dem.size_spread = 0)", {"size_spread": 0.0})]
 HEAP_GRAINS = 800
 
 
-def scene_for(name, a, mu_gg, t_end, wall_limit=None):
+def scene_for(name, a, mu_gg, t_end, wall_limit=None, **dem):
     """Table 1's scene ``name`` on a body of linear eccentricity ``a`` (same ω, depth 4 m)."""
     mapping_ = read_toml(ROOT / "scenes" / f"{name}.toml", "scene file", ValueError)
     omega = Scene.from_dict(mapping_).omega
     mapping_["body"]["linear_eccentricity_m"] = a
     mapping_["rotation"]["period_s"] = float(scales.period_of_omega(omega, 0.4, 2.6e6, a))
     mapping_["numerics"]["t_end"] = t_end
-    mapping_["dem"] = {"mu_gg": mu_gg, "bins": BINS, **({"wall_limit_s": wall_limit} if wall_limit else {})}
+    mapping_["dem"] = {"mu_gg": mu_gg, "bins": BINS, **({"wall_limit_s": wall_limit} if wall_limit else {}), **dem}
     scene = Scene.from_dict(mapping_)
     assert scene.omega == omega, (scene.omega, omega)
     return scene
@@ -103,6 +107,8 @@ def compare(tag, panel, scene, reuse):
            "asym_c": mapping.asymmetry(H_c, lengths, axis), "axis": axis,
            "shed_c_pro": sc["mass_shed_prograde"] / sc["mass_initial"],
            "shed_c_retro": sc["mass_shed_retrograde"] / sc["mass_initial"]}
+    if s["stop_reason"] == "wall_limit":  # where the theory comes to rest, past the DE's end
+        row["continuum_to_t_end"] = solve(scene.replace(t_end=T_END, output_times=())).summary
     return row, arrays, H_c
 
 
@@ -153,10 +159,14 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--reuse", action="store_true", help="read back the runs kept in reports/data/dem/")
     parser.add_argument("--full-wall-s", type=float, default=600.0, help="wall-time cap of the full-size run")
-    parser.add_argument("--only", choices=("small", "full"), help="run only these DE runs (keep them; no report)")
+    parser.add_argument("--only", choices=("small", "full", "variants"), help="run only these DE runs (keep them; no report)")
     args = parser.parse_args(argv)
     DATA.mkdir(parents=True, exist_ok=True)
     FIGURES.mkdir(parents=True, exist_ok=True)
+    if args.only == "variants":
+        for tag, _, dem in VARIANTS:
+            de_run(f"fig22a_a100_{tag}", scene_for(CASES[0][1], 100.0, CASES[0][4], T_END, **dem), reuse=True)
+        return
     if args.only:
         for panel, name, omega, delta, mu_gg in CASES:
             sizes = [(a, None) for a in SMALL] if args.only == "small" else \
@@ -181,8 +191,13 @@ def main(argv=None):
             panel_H.append(H_c)
             rows.append(row)
         figure(panel, panel_rows, panel_arrays, panel_H, FIGURES / f"fig22{panel}.png")
-    (DATA / "summary.json").write_text(json.dumps(rows, indent=1, default=float) + "\n")
-    write_report(rows, heap)
+    variants = []
+    for tag, what, dem in VARIANTS:
+        row, _, _ = compare(f"fig22a_a100_{tag}", "a", scene_for(CASES[0][1], 100.0, CASES[0][4], T_END, **dem),
+                            args.reuse)
+        variants.append((what, row))
+    (DATA / "summary.json").write_text(json.dumps(rows + [r for _, r in variants], indent=1, default=float) + "\n")
+    write_report(rows, heap, variants)
 
 
 def _pct(x):
@@ -193,7 +208,7 @@ def _t(x):
     return "not reached" if x is None else f"{x:.3g}"
 
 
-def write_report(rows, heap):
+def write_report(rows, heap, variants):
     body = Body(0.4)
     t_unit = float(scales.time_scale(0.4, 2.6e6, 1000.0))
     lines = [
@@ -237,7 +252,7 @@ def write_report(rows, heap):
         "length: the initial layer is H* = 1 and ∫H* ds is the continuum's ∫H ds for the same mass, whatever the "
         "packing's compaction. The solver's H (N = 1024) is averaged onto the same bins, weighted by arc length. "
         "**Sampling limit**: a bin must be at least a grain wide where ν is most compressed (ν = 0, √g = sinh μ_E), "
-        "Δν ≥ d/(a sinh μ_E): at most 2πa sinh μ_E/d bins (258 at a = 100 m, 646 at 250 m, 2584 at 1000 m); a bin "
+        "Δν ≥ d/(a sinh μ_E): at most 2πa sinh μ_E/d bins (258 at a = 100 m, 645 at 250 m, 2580 at 1000 m); a bin "
         "of n grains carries a counting noise ~1/√n in H* (n ≈ 4ℓ_bin/d: at a = 100 m and 64 bins, 12 to 70 "
         "grains, 12–30 %; at 1000 m, 120 to 700, 4–9 %).",
         "",
@@ -283,6 +298,13 @@ def write_report(rows, heap):
             f"{r['continuum_cell_steps_per_s']:.3g} |")
     lines += [
         "",
+        *_full_size(rows),
+        "**With the grain count** (a = 100 m → 250 m → 1000 m, ~1.8k → ~4.5k → ~18k grains): "
+        + "; ".join(f"22({panel}): L1 " + " → ".join(f"{r['l1']:.3f}" for r in rows if r["panel"] == panel)
+                    + ", H_max " + " → ".join(f"{r['de']['H_max']:.2f}" for r in rows if r["panel"] == panel)
+                    + ", shed " + " → ".join(_pct(r['de']['shed_fraction']) for r in rows if r["panel"] == panel)
+                    for panel in ("a", "b", "c")) + ".",
+        "",
         "L1 is Σ|H_DE − H_theory| ℓ / Σ H_theory ℓ over the bins; \"L1 at t = 0\" is the initial uniform layer's "
         "distance from the final theory deposit, the scale against which the DE's agreement is judged. Mass P / R: "
         "fractions of ∫H ds on the prograde (ν_k, ν_k + π/2) and retrograde (ν_k − π/2, ν_k) sides of the crest axis "
@@ -290,6 +312,14 @@ def write_report(rows, heap):
         "ν(H_max near ν_k) − ν_k (positive: shifted prograde). Shed: fractions of the initial grains (DE) or mass "
         "(theory). Performance: DE grains × steps per second of wall time (LAMMPS, one core) beside the solver's "
         "cells × steps per second (NumPy, one core) for the same case.",
+        "",
+        "### What the DE's deposit answers to (case (a), a = 100 m)",
+        "",
+        "| variant | L1(DE, theory) | H_max (ν/π) DE | mass P / R, DE | t_settle(1 %) DE |",
+        "|---|---|---|---|---|",
+        *[f"| {what} | {r['l1']:.3f} | {r['de']['H_max']:.2f} ({r['de']['nu_H_max'] / math.pi:.2f}) | "
+          f"{r['asym_de'][0]:.3f} / {r['asym_de'][1]:.3f} | {_t(r['de']['t_settle_1e-2'])} |"
+          for what, r in [("as above (lining 2.27 m apart, sizes ±10 %)", rows[0])] + variants],
         "",
         "## The heap test (§6.1)",
         "",
@@ -313,6 +343,26 @@ def write_report(rows, heap):
         "",
     ]
     (ROOT / "reports" / "dem.md").write_text("\n".join(lines))
+
+
+def _full_size(rows):
+    """What the full table-1 run reached, in words."""
+    full = [r for r in rows if r["a"] == 1000.0]
+    if not full:
+        return []
+    r = full[0]
+    de, c = r["de"], r["continuum"]
+    why = "its wall-time cap" if de["stop_reason"] == "wall_limit" else "t_end"
+    whole = r.get("continuum_to_t_end", c)
+    settle = whole["t_settle_1e-2"]
+    reached = ("so the DE deposit is compared mid-flow: the theory column is the theory at that same t, not at rest"
+               if de["moving_fraction"] > 1e-2 else "with at most 1 % of the grains still moving")
+    return ["", f"**The full table-1 size** (case 22(c), a = 1000 m, {de['grains_initial']} flowing grains, "
+            f"{de['wall_grains']} lining grains) ran {de['steps']} steps in {de['wall_s']:.0f} s of wall time to "
+            f"t = {de['t_final']:.3g} ({de['t_final_s']:.0f} s), stopped by {why}, {reached} (moving fraction "
+            f"{de['moving_fraction']:.2f}); the continuum run to t = {T_END:g} settles to 1 % at "
+            f"t = {_t(settle)} and sheds {_pct(whole['shed_fraction'])} in all. The DE's shed by its end: {_pct(de['shed_fraction'])} of the grains "
+            f"(prograde {_pct(de['shed_fraction_prograde'])}).", ""]
 
 
 def _lammps_version():

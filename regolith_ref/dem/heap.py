@@ -9,6 +9,7 @@ angle is fitted to the heap's upper surface between 20 % and 80 % of its height 
 
 from dataclasses import dataclass
 import math
+import time
 
 import numpy as np
 
@@ -55,8 +56,6 @@ def repose_angle(xy, radii, width=1.0):
 def pour(mu_gg, grains=500, params=None, seed=0, plate_half_width=60.0):
     """Pour ``grains`` grains 3 at a time (150 steps apart) on a plate at y = 0 and let them come to
     rest → Heap; grains that roll off the plate are left out."""
-    import time
-
     params = params or DemParams()
     d = params.grain_diameter_m
     rng = np.random.default_rng(seed)

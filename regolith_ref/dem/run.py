@@ -164,8 +164,7 @@ def _velocity_scale(scene):
 def _summary(scene, params, count0, wall_grains, final, shed_u, t_final, steps, stop_reason, history, H, nu,
              wall, grain_steps, mu_gg, t_unit):
     shed = len(shed_u)
-    settle = {level: settling_time(history["history_t"], history["history_moving_fraction"], level)
-              for level in (1e-2,)}
+    settle = settling_time(history["history_t"], history["history_moving_fraction"], 1e-2)
     j = int(np.argmax(H))
     seconds = lambda t: None if t is None else t * t_unit  # noqa: E731
     return {
@@ -176,7 +175,7 @@ def _summary(scene, params, count0, wall_grains, final, shed_u, t_final, steps, 
         "shed_fraction_retrograde": float(np.sum(shed_u < 0)) / count0,
         "t_final": t_final, "t_final_s": seconds(t_final), "steps": steps, "stop_reason": stop_reason,
         "moving_fraction": float(history["history_moving_fraction"][-1]),
-        "t_settle_1e-2": settle[1e-2], "t_settle_1e-2_s": seconds(settle[1e-2]),
+        "t_settle_1e-2": settle, "t_settle_1e-2_s": seconds(settle),
         "H_max": float(H[j]), "nu_H_max": float(nu[j]), "mu_gg": mu_gg, "bins": params.bins,
         "bins_finest": mapping.finest_bins(scene.mu_e, scene.units.linear_eccentricity_m, params.grain_diameter_m),
         "wall_s": wall, "grain_steps_per_s": grain_steps / wall if wall > 0 else None,

@@ -96,12 +96,11 @@ class Simulation:
         n = self.lmp.get_natoms()
         kind = self.lmp.numpy.extract_atom("type", nelem=n).copy()
         ids = self.lmp.numpy.extract_atom("id", nelem=n).copy()
-        x = self.lmp.numpy.extract_atom("x", nelem=n, dim=3)[:, :2].copy()
+        x = self.lmp.numpy.extract_atom("x", nelem=n, dim=3).copy()
         v = self.lmp.numpy.extract_atom("v", nelem=n, dim=3)[:, :2].copy()
-        z = self.lmp.numpy.extract_atom("x", nelem=n, dim=3)[:, 2].copy()
         flowing = kind == FLOW
-        self.last_z = z[flowing]
-        return ids[flowing], x[flowing], v[flowing]
+        self.last_z = x[flowing, 2]  # the out-of-plane coordinate, for the tests: enforce2d keeps it 0
+        return ids[flowing], x[flowing, :2], v[flowing]
 
     def remove(self, ids):
         """Delete the flowing grains ``ids`` (shed)."""
