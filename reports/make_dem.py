@@ -100,7 +100,7 @@ def compare(tag, panel, scene, reuse):
         axis = "minor"
     row = {"tag": tag, "panel": panel, "a": scene.units.linear_eccentricity_m, "epsilon": scene.epsilon,
            "omega": scene.omega, "delta": scene.delta_deg, "de": s, "continuum": sc, "wall_continuum": wall_c,
-           "continuum_cell_steps_per_s": scene.cells * sc["steps"] / wall_c,
+           "continuum_cell_steps_per_s": scene.cells * sc["steps"] / wall_c if sc["steps"] else None,
            "l1": mapping.l1_distance(arrays["H"][-1], H_c, lengths),
            "l1_initial": mapping.l1_distance(arrays["H"][0], H_c, lengths),
            "asym_de": mapping.asymmetry(arrays["H"][-1], lengths, axis),
@@ -205,7 +205,7 @@ def _pct(x):
 
 
 def _t(x):
-    return "not reached" if x is None else f"{x:.3g}"
+    return "not by the end" if x is None else f"{x:.3g}"
 
 
 def write_report(rows, heap, variants):
@@ -287,15 +287,17 @@ def write_report(rows, heap, variants):
     ]
     for r in rows:
         de, c = r["de"], r["continuum"]
+        static = c["steps"] == 0  # the theory holds the layer at rest: no crest, no cost
         reached = f"{de['t_final']:.3g}" + (" (wall limit)" if de["stop_reason"] == "wall_limit" else "")
         lines.append(
             f"| 22({r['panel']}) | {r['a']:g} | {r['epsilon']:.3g} | {de['grains_initial']} | {reached} | "
             f"{r['l1']:.3f} | {r['l1_initial']:.3f} | {_pct(de['shed_fraction_prograde'])} / "
             f"{_pct(de['shed_fraction_retrograde'])} | {_pct(r['shed_c_pro'])} / {_pct(r['shed_c_retro'])} | "
             f"{r['asym_de'][0]:.3f} / {r['asym_de'][1]:.3f} | {r['asym_c'][0]:.3f} / {r['asym_c'][1]:.3f} | "
-            f"{r['asym_de'][2]:+.3f} / {r['asym_c'][2]:+.3f} | {_t(de['t_settle_1e-2'])} / {_t(c['t_settle_1e-2'])} | "
-            f"{de['wall_s']:.0f} | {de['grain_steps_per_s']:.3g} | {r['wall_continuum']:.1f} | "
-            f"{r['continuum_cell_steps_per_s']:.3g} |")
+            f"{r['asym_de'][2]:+.3f} / {'—' if static else format(r['asym_c'][2], '+.3f')} | "
+            f"{_t(de['t_settle_1e-2'])} / {'at rest from t = 0' if static else _t(c['t_settle_1e-2'])} | "
+            f"{de['wall_s']:.0f} | {de['grain_steps_per_s']:.3g} | {r['wall_continuum']:.2f} | "
+            f"{'— (no step)' if static else format(r['continuum_cell_steps_per_s'], '.3g')} |")
     lines += [
         "",
         *_full_size(rows),
@@ -304,6 +306,9 @@ def write_report(rows, heap, variants):
                     + ", H_max " + " → ".join(f"{r['de']['H_max']:.2f}" for r in rows if r["panel"] == panel)
                     + ", shed " + " → ".join(_pct(r['de']['shed_fraction']) for r in rows if r["panel"] == panel)
                     for panel in ("a", "b", "c")) + ".",
+        "",
+        f"**Cost**: for the same case the DE took {_cost_ratio(rows)} times the continuum solver's wall time "
+        "(N = 1024 to the same t).",
         "",
         "L1 is Σ|H_DE − H_theory| ℓ / Σ H_theory ℓ over the bins; \"L1 at t = 0\" is the initial uniform layer's "
         "distance from the final theory deposit, the scale against which the DE's agreement is judged. Mass P / R: "
@@ -345,6 +350,11 @@ def write_report(rows, heap, variants):
     (ROOT / "reports" / "dem.md").write_text("\n".join(lines))
 
 
+def _cost_ratio(rows):
+    ratios = [r["de"]["wall_s"] / r["wall_continuum"] for r in rows if r["continuum"]["steps"]]
+    return f"{min(ratios):.0f} to {max(ratios):.0f}"
+
+
 def _full_size(rows):
     """What the full table-1 run reached, in words."""
     full = [r for r in rows if r["a"] == 1000.0]
@@ -355,13 +365,14 @@ def _full_size(rows):
     why = "its wall-time cap" if de["stop_reason"] == "wall_limit" else "t_end"
     whole = r.get("continuum_to_t_end", c)
     settle = whole["t_settle_1e-2"]
-    reached = ("so the DE deposit is compared mid-flow: the theory column is the theory at that same t, not at rest"
+    reached = ("still flowing: both deposits are compared at that same t, neither at rest"
                if de["moving_fraction"] > 1e-2 else "with at most 1 % of the grains still moving")
     return ["", f"**The full table-1 size** (case 22(c), a = 1000 m, {de['grains_initial']} flowing grains, "
             f"{de['wall_grains']} lining grains) ran {de['steps']} steps in {de['wall_s']:.0f} s of wall time to "
             f"t = {de['t_final']:.3g} ({de['t_final_s']:.0f} s), stopped by {why}, {reached} (moving fraction "
-            f"{de['moving_fraction']:.2f}); the continuum run to t = {T_END:g} settles to 1 % at "
-            f"t = {_t(settle)} and sheds {_pct(whole['shed_fraction'])} in all. The DE's shed by its end: {_pct(de['shed_fraction'])} of the grains "
+            f"{de['moving_fraction']:.2f}); the continuum to t = {T_END:g} "
+            + ("does not settle to 1 % either" if settle is None else f"settles to 1 % at t = {settle:.3g}")
+            + f" and sheds {_pct(whole['shed_fraction'])}. The DE's shed by its end: {_pct(de['shed_fraction'])} of the grains "
             f"(prograde {_pct(de['shed_fraction_prograde'])}).", ""]
 
 
