@@ -18,6 +18,7 @@ import threading
 import numpy as np
 
 from regolith_ref import __version__
+from regolith_ref._generated import units
 from regolith_ref.body import MU_E_MAX, MU_E_MIN, Body
 from regolith_ref.scene import OMEGA_MAX
 
@@ -58,6 +59,9 @@ def _parser():
     analyze.add_argument("--delta-deg", help="basal friction angle δ in degrees, [0, 90)")
     analyze.add_argument("--omega", help="non-dimensional rotation rate ω, either sign")
     analyze.add_argument("--nu", help="surface angle ν in radians (needs --omega)")
+    analyze.add_argument("--a-m", help="linear eccentricity a in metres (with --areal-density: the scales of §2.4)")
+    analyze.add_argument("--areal-density", help="the body's mass per unit area ρ_E in kg m⁻² (with --a-m)")
+    analyze.add_argument("--period-s", help="spin period in seconds, instead of --omega (needs --a-m, --areal-density)")
     analyze.add_argument("--json", action="store_true", help="one JSON object on stdout")
     run = commands.add_parser("run", help="evolve a scene (§4) and write result.npz (or result.nc: output.format), "
                               "summary.json, deposit.png (and mixture.png for a [mixture] scene, §5)")
@@ -72,6 +76,13 @@ def _parser():
     equi.add_argument("scene", help="scene TOML file")
     equi.add_argument("--out", required=True, help="output folder")
     equi.add_argument("--force", action="store_true", help="replace an output folder this program wrote")
+    dem = commands.add_parser("dem", help="the discrete-element cross-check of §6 on LAMMPS (pip install \".[dem]\"); "
+                              "writes result.npz, summary.json, dem.png")
+    dem.add_argument("scene", help="scene TOML file in metres and seconds, with an optional [dem] table")
+    dem.add_argument("--out", required=True, help="output folder")
+    dem.add_argument("--json", action="store_true", help="also print the summary as JSON")
+    dem.add_argument("--force", action="store_true", help="replace an output folder this program wrote")
+    dem.add_argument("--quiet", action="store_true", help="no progress bar (there is none off a terminal)")
     sweep = commands.add_parser("sweep", help="run a grid of scenes; write sweep.csv, sweep.json and plots")
     sweep.add_argument("sweep", help="sweep TOML file (format: README, regolith_ref.sweep)")
     sweep.add_argument("--out", required=True, help="output folder; re-running into it resumes the sweep")
@@ -107,8 +118,11 @@ def analyze(args):
         "--delta-deg", args.delta_deg, "a number of degrees in [0, 90)", lambda v: 0.0 <= v < 90.0)
     omega = None if args.omega is None else _number(
         "--omega", args.omega, f"a number in [{-OMEGA_MAX:g}, {OMEGA_MAX:g}]", lambda v: abs(v) <= OMEGA_MAX)
+    physical = _physical_body(args, mu_e)
+    if physical and "omega" in physical:
+        omega = physical["omega"]
     if args.nu is not None and omega is None:
-        raise UsageError("--nu needs --omega (the fields at ν depend on the rotation rate)")
+        raise UsageError("--nu needs --omega or --period-s (the fields at ν depend on the rotation rate)")
     nu = None if args.nu is None else _number("--nu", args.nu, "a finite number of radians", lambda v: True)
 
     body = Body(mu_e)
@@ -120,11 +134,48 @@ def analyze(args):
                    nu_c_minus=band.nu_c_minus, nu_c_plus=band.nu_c_plus)
     if omega is not None:
         out.update(omega=omega, regime=body.regime(omega, 0.0 if delta is None else delta))
+    if physical:
+        out.update(_scales(mu_e, omega, physical))
     if nu is not None:
         u_minus, u_plus = body.lift_off(nu, omega)
         out.update(nu=nu, b1=float(body.b1(nu, omega)), b2=float(body.b2(nu, omega)),
                    psi_static=float(body.psi(nu, omega)),
                    u_lift_minus=_finite_or_none(u_minus), u_lift_plus=_finite_or_none(u_plus))
+    return out
+
+
+def _physical_body(args, mu_e):
+    """--a-m, --areal-density and --period-s, checked: {} when none is given."""
+    if args.period_s is not None and args.omega is not None:
+        raise UsageError("--omega and --period-s are exclusive: give the rate non-dimensional or as a period")
+    if args.a_m is None and args.areal_density is None and args.period_s is None:
+        return {}
+    for flag, value in (("--a-m", args.a_m), ("--areal-density", args.areal_density)):
+        if value is None:
+            raise UsageError(f"{flag} is required with --a-m, --areal-density or --period-s (the scales of §2.4 "
+                             "need the body's size and areal density)")
+    out = {"a_m": _number("--a-m", args.a_m, "a length in metres in (0, 1e12]", lambda v: 0 < v <= 1e12),
+           "areal_density": _number("--areal-density", args.areal_density, "a density in kg m⁻² in (0, 1e15]",
+                                    lambda v: 0 < v <= 1e15)}
+    if args.period_s is not None:
+        out["period_s"] = _number("--period-s", args.period_s, "a time in seconds in (0, 1e15]", lambda v: 0 < v <= 1e15)
+        omega = float(units.omega_of_period(out["period_s"], mu_e, out["areal_density"], out["a_m"]))
+        if not abs(omega) <= OMEGA_MAX:
+            raise UsageError(f"--period-s {args.period_s} gives omega = {omega:.6g}, outside "
+                             f"[{-OMEGA_MAX:g}, {OMEGA_MAX:g}]")
+        out["omega"] = omega
+    return out
+
+
+def _scales(mu_e, omega, physical):
+    """The scales of §2.4 for the body of ``physical`` and, at a rate ω, its spin."""
+    a, rho = physical["a_m"], physical["areal_density"]
+    out = {"a_m": a, "areal_density_kg_m2": rho, "gravity_scale_m_s2": float(units.gravity_scale(mu_e, rho)),
+           "time_scale_s": float(units.time_scale(mu_e, rho, a)),
+           "velocity_scale_m_s": float(units.velocity_scale(mu_e, rho, a))}
+    if omega is not None:
+        out["omega_rad_s"] = float(units.rate_of_omega(omega, mu_e, rho, a))
+        out["period_s"] = float(units.period_of_omega(abs(omega), mu_e, rho, a)) if omega != 0 else None
     return out
 
 
@@ -144,6 +195,10 @@ _MEANING = {
     "b1": "normal effective gravity", "b2": "tangential effective gravity",
     "psi_static": "ψ at rest (P11(0) = −ψh)", "u_lift_minus": "retrograde lift-off velocity",
     "u_lift_plus": "prograde lift-off velocity",
+    "a_m": "linear eccentricity a (m): unit of length", "areal_density_kg_m2": "areal density ρ_E (kg m⁻²)",
+    "gravity_scale_m_s2": "b = 3πeρ_E G/2 (m s⁻²) (2.22)", "time_scale_s": "√(a/b) (s): unit of time",
+    "velocity_scale_m_s": "√(ba) (m s⁻¹): unit of velocity", "omega_rad_s": "spin rate Ω = ω√(b/a) (rad s⁻¹)",
+    "period_s": "spin period 2π/|Ω| (s)",
 }
 
 
@@ -252,6 +307,33 @@ def run_equipotential(args):
     return 0
 
 
+def run_dem(args):
+    from regolith_ref.dem import figures, store
+    from regolith_ref.dem.run import DemError, parameters, run as run_dem_scene
+    from regolith_ref.dem.runtime import DemUnavailable, lammps_module
+    from regolith_ref.progress import fraction_bar
+
+    scene, folder = _scene_and_folder(args, "dem")
+    try:
+        parameters(scene)
+        lammps_module()
+    except (DemError, DemUnavailable) as error:
+        raise UsageError(str(error)) from None
+
+    def fill(path, result):
+        store.save(result, path)
+        figures.deposit_figure(result, path / "dem.png")
+
+    def run():
+        with fraction_bar(100, "%", args.quiet) as progress:
+            return run_dem_scene(scene, progress=progress)
+
+    result = _write_output(args, "dem", folder, run, fill)
+    if args.json:
+        print(json.dumps(result.summary, allow_nan=False))
+    return 0
+
+
 def run_sweep(args):
     import os
 
@@ -354,6 +436,8 @@ def _dispatch(argv):
         return run_conform(args)
     if args.command in ("plot", "animate"):
         return run_pictures(args)
+    if args.command == "dem":
+        return run_dem(args)
     out = analyze(args)
     print(json.dumps(out, allow_nan=False) if args.json else _table(out))
     return 0

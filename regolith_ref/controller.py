@@ -15,7 +15,7 @@ import warnings
 
 import numpy as np
 
-from regolith_ref import mixture, settling
+from regolith_ref import mixture, settling, units
 from regolith_ref._generated import conservation, variables
 from regolith_ref.admissibility import admissibility
 from regolith_ref.grid import grid_rows
@@ -240,6 +240,8 @@ class Controller:
         }
         history = self._history(b)
         summary |= settling.summary(*history)
+        if scene.units is not None:  # a scene in metres and seconds: its times and lengths in them too
+            summary |= units.summary(scene, summary)
         phi = None
         if scene.mixture is not None:
             q3 = np.stack([s[3] for s in self.snapshots[b]])

@@ -1,7 +1,7 @@
 """Progress bars of the ``regolith`` command (tqdm), drawn on a terminal only.
 
 A run's bar shows the time reached of t_end, the steps taken and the moving mass fraction; a
-sweep's the points finished of all. Each is shown only where ``stream`` (stderr) is a terminal
+sweep's the points finished of all, a DE run's the share of its steps done. Each is shown only where ``stream`` (stderr) is a terminal
 and ``--quiet`` is not given, so that logs and pipes stay clean; a bar is cleared when it ends,
 also when the command is interrupted, so that the one-line messages after it start a clean line.
 """
@@ -42,16 +42,22 @@ def run_bar(controller, t_end, quiet=False, stream=None):
         bar.close()
 
 
-@contextlib.contextmanager
 def sweep_bar(points, quiet=False, stream=None):
     """Within: a ``progress(fraction)`` callback drawing a sweep's points finished, or None."""
+    return fraction_bar(points, "point", quiet, stream)
+
+
+@contextlib.contextmanager
+def fraction_bar(total, unit, quiet=False, stream=None):
+    """Within: a ``progress(fraction)`` callback drawing ``fraction × total`` ``unit``s done (a
+    sweep's points, a DE run's steps), or None where no bar is shown."""
     if not shown(quiet, stream):
         yield None
         return
-    bar = tqdm(total=points, unit="point", leave=False, file=stream or sys.stderr, dynamic_ncols=True)
+    bar = tqdm(total=total, unit=unit, leave=False, file=stream or sys.stderr, dynamic_ncols=True)
 
     def update(fraction):
-        bar.n = round(fraction * points)
+        bar.n = round(fraction * total)
         bar.update(0)
 
     try:
