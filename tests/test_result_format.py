@@ -7,7 +7,7 @@ import pathlib
 import re
 
 from regolith_ref import Scene, solve
-from regolith_ref.result import MIXTURE_SUMMARY, SUMMARY
+from regolith_ref.result import MIXTURE_SUMMARY, PHYSICAL_SUMMARY, SUMMARY
 from regolith_ref.scene import _TABLES, Initial, Mixture
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -16,7 +16,7 @@ README = (ROOT / "README.md").read_text()
 
 
 def test_the_doc_gives_every_summary_key_its_meaning_from_result_py():
-    for key, meaning in {**SUMMARY, **MIXTURE_SUMMARY}.items():
+    for key, meaning in {**SUMMARY, **MIXTURE_SUMMARY, **PHYSICAL_SUMMARY}.items():
         assert f"| `{key}` | {meaning.replace('|', chr(92) + '|')} |" in DOC, key
 
 
