@@ -94,7 +94,10 @@ def _parser():
     port = conform.add_mutually_exclusive_group(required=True)
     port.add_argument("--command", dest="port_command", metavar="CMD",
                       help="a port's command line with {scene} and {out}, e.g. \"./port {scene} --out {out}\"")
-    port.add_argument("--backend", metavar="NAME", help="an in-process backend: numpy")
+    port.add_argument("--backend", metavar="NAME", help="an in-process backend (numpy, numba): the reference's "
+                                                        "scheme, so also held to round-off at the same N")
+    conform.add_argument("--same-scheme", action="store_true",
+                         help="the command port claims the reference's scheme: hold it to round-off at the same N too")
     conform.add_argument("--cases", help="comma-separated case names (default: every case)")
     conform.add_argument("--out", help="output folder for conformance.json")
     conform.add_argument("--force", action="store_true", help="replace an output folder this program wrote")
@@ -380,8 +383,10 @@ def run_conform(args):
         raise UsageError(str(error)) from None
     port = f"--backend {args.backend}" if args.backend is not None else f"--command {args.port_command}"
 
+    same_scheme = args.backend is not None or args.same_scheme  # a backend is the reference's scheme
+
     def compute():
-        return suite.run(runner, names)
+        return suite.run(runner, names, same_scheme=same_scheme)
 
     def fill(path, rows):
         suite.write_report(path / "conformance.json", rows, port)

@@ -25,6 +25,20 @@ sys.exit(subprocess.call([sys.executable, "-m", "verification.conformance.refere
 """
 
 
+# A port of the same scheme off by a part in 10⁹ in H: far inside every tolerance of a different
+# scheme, far outside round-off.
+NUDGED = """\
+import sys, subprocess, numpy as np
+out = sys.argv[3]
+code = subprocess.call([sys.executable, "-m", "verification.conformance.reference_port", sys.argv[1], "--out", out])
+with np.load(out + "/result.npz") as data:
+    arrays = dict(data)
+arrays["H"] = arrays["H"] * (1 + 1e-9)
+np.savez(out + "/result.npz", **arrays)
+sys.exit(code)
+"""
+
+
 @pytest.fixture
 def importable(monkeypatch):
     """Command ports run in a temporary folder: they find the package through PYTHONPATH."""
@@ -54,6 +68,28 @@ def test_a_conforming_command_port_passes_bit_for_bit(tmp_path, capsys, importab
     assert all(r["same_n"] == 0.0 for r in report["rows"] if r["same_n"] is not None)
 
 
+def test_the_numba_backend_passes_every_case_at_round_off_of_the_reference(tmp_path, capsys):
+    """A backend is the reference's scheme: held to its tolerances and to round-off at the same N
+    (here exactly: the compiled backend agrees bit for bit)."""
+    pytest.importorskip("numba")
+    assert main(["conform", "--backend", "numba", "--out", str(tmp_path / "c")]) == 0
+    report = _report(tmp_path / "c")
+    assert report["passed"] and len({r["case"] for r in report["rows"]}) == 10
+    assert all(r["same_n"] == 0.0 for r in report["rows"] if r["same_n"] is not None)
+
+
+def test_a_same_scheme_port_off_by_more_than_round_off_fails_only_when_it_claims_the_scheme(tmp_path, capsys,
+                                                                                              importable):
+    script = tmp_path / "nudged.py"
+    script.write_text(NUDGED)
+    command = f"{sys.executable} {script} {{scene}} --out {{out}}"
+    assert main(["conform", "--command", command, "--cases", "dune_break"]) == 0
+    capsys.readouterr()
+    assert main(["conform", "--command", command, "--cases", "dune_break", "--same-scheme"]) == 1
+    out = capsys.readouterr().out
+    assert "dune_break" in out and "same scheme: 1e-09 from the reference at this N" in out
+
+
 def test_a_wrong_command_port_fails_the_case_that_catches_it(tmp_path, capsys, importable, monkeypatch):
     script = tmp_path / "halved.py"
     script.write_text(HALVED)
@@ -74,7 +110,7 @@ def test_a_port_that_writes_nothing_fails_its_cases_with_the_reason(tmp_path, ca
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--backend", "numba"], "--backend must be one of numpy (got 'numba')"),
+    (["--backend", "cuda"], "--backend must be one of numpy, numba (got 'cuda')"),
     (["--backend", "numpy", "--cases", "dune_break,nope"], "--cases must be a comma-separated list of frictionless,"),
     (["--command", "port {scene}"], "--command must contain {out}"),
     (["--command", "no-such-port {scene} --out {out}"], "'no-such-port' is not an executable file"),

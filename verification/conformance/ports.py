@@ -20,7 +20,7 @@ from regolith_ref.grid import cell_centres
 from regolith_ref.result import FORMAT_VERSION
 from verification.conformance.cases import initial_state, source, source_parameters
 
-BACKENDS = ("numpy",)
+from regolith_ref.scene import BACKENDS  # the in-process backends: the reference scheme, each of them
 # The arrays and summary keys the suite reads from a port's result (docs/conformance.md).
 ARRAYS = ("t", "H", "shed_mass")
 MIXTURE_ARRAYS = ("phi",)
@@ -49,17 +49,24 @@ class Outcome:
 
 
 def backend(name):
-    """The in-process runner of the backend ``name`` (one of BACKENDS)."""
-    if name == "numpy":
-        from regolith_ref import solve
-        return in_process(solve)
-    raise ConformError(f"--backend must be one of {', '.join(BACKENDS)} (got {name!r})")
+    """The in-process runner of the backend ``name`` (one of BACKENDS): the case's scene with
+    ``numerics.backend = name``."""
+    from regolith_ref import solve
+    from regolith_ref.backends import require
+    from regolith_ref.scene import SceneError
+
+    try:
+        require(name, key="--backend")
+    except SceneError as error:
+        raise ConformError(str(error)) from None
+    return in_process(solve, backend=name)
 
 
-def in_process(solve):
-    """A runner calling ``solve(scene, source=..., initial_state=...) -> Result`` (regolith_ref.solve's form)."""
+def in_process(solve, backend=None):
+    """A runner calling ``solve(scene, source=..., initial_state=...) -> Result`` (regolith_ref.solve's
+    form), on the case's scene with ``numerics.backend = backend`` where given."""
     def run(case):
-        scene = case.scene()
+        scene = case.scene() if backend is None else case.scene().replace(backend=backend)
         try:
             result = solve(scene, source=source(case, scene), initial_state=initial_state(case, scene))
         except Exception as error:  # a backend that cannot run the case fails it, and the suite goes on

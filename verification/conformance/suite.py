@@ -44,8 +44,10 @@ def select(cases):
     return [name for name in CASES if name in names]
 
 
-def run(runner, names=None, folder=REFERENCE_DIR):
-    """Every selected case through ``runner`` (``ports``): the list of Rows."""
+def run(runner, names=None, folder=REFERENCE_DIR, same_scheme=False):
+    """Every selected case through ``runner`` (``ports``): the list of Rows. ``same_scheme``: the
+    port claims the reference's scheme (a backend of it), so it must also agree with the reference
+    run at the same N to round-off (judge.ROUND_OFF), fields and scalars alike."""
     entries = manifest(folder)["cases"]
     rows = []
     for name in names or list(CASES):
@@ -55,12 +57,13 @@ def run(runner, names=None, folder=REFERENCE_DIR):
             rows.append(Row(name, "run", None, None, False, note=str(failure)))
             continue
         with np.load(pathlib.Path(folder) / f"{name}.npz") as data:
-            rows.extend(judge_case(CASES[name], entries[name], dict(data), outcome))
+            rows.extend(judge_case(CASES[name], entries[name], dict(data), outcome, same_scheme))
     return rows
 
 
-def judge_case(case, entry, data, outcome):
-    """The rows of one case: its fields, the mass ledger, shed mass by side, rest and its time."""
+def judge_case(case, entry, data, outcome, same_scheme=False):
+    """The rows of one case: its fields, the mass ledger, shed mass by side, rest and its time
+    (``same_scheme``: each also within round-off of the reference at the same N, ``run``)."""
     rows, arrays, summary, q = [], outcome.arrays, outcome.summary, entry["quantities"]
     times_ok = arrays["t"].shape == data["t"].shape and np.allclose(arrays["t"], data["t"], rtol=0, atol=1e-12)
     for field in case.fields:
@@ -69,15 +72,15 @@ def judge_case(case, entry, data, outcome):
             rows.append(Row(case.name, field, math.inf, q[field]["tolerance"], False,
                             note=f"output times {arrays['t'].tolist()} are not the scene's {data['t'].tolist()}"))
             continue
-        d = judge.distance(arrays[field], target)
-        rows.append(Row(case.name, field, d, q[field]["tolerance"], d <= q[field]["tolerance"],
-                        same_n=judge.distance(arrays[field], data[field][0])))
+        d, same_n = judge.distance(arrays[field], target), judge.distance(arrays[field], data[field][0])
+        rows.append(_row(case.name, field, d, q[field]["tolerance"], same_n, same_scheme))
     ledger = judge.ledger_error(summary, arrays["shed_mass"])
     rows.append(Row(case.name, "mass_ledger", ledger, q["mass_ledger"]["tolerance"],
                     ledger <= q["mass_ledger"]["tolerance"]))
     for key in judge.SHED_KEYS:
         d = abs(summary[key] - q[key]["values"][-1]) / q[key]["relative_to"]
-        rows.append(Row(case.name, key, d, q[key]["tolerance"], d <= q[key]["tolerance"]))
+        same_n = abs(summary[key] - q[key]["values"][0]) / q[key]["relative_to"]
+        rows.append(_row(case.name, key, d, q[key]["tolerance"], same_n, same_scheme))
     stopped = q["stopped"]["values"][-1]
     rows.append(Row(case.name, "stopped", float(summary["stopped"] != stopped), 0.0, summary["stopped"] == stopped,
                     note=f"port {'rests' if summary['stopped'] else 'moves'}, reference "
@@ -85,8 +88,19 @@ def judge_case(case, entry, data, outcome):
     if "t_rest" in q:
         t = summary["t_rest"]
         d = math.inf if t is None else abs(t - q["t_rest"]["values"][-1])
-        rows.append(Row(case.name, "t_rest", d, q["t_rest"]["tolerance"], d <= q["t_rest"]["tolerance"]))
+        same_n = math.inf if t is None else abs(t - q["t_rest"]["values"][0]) / max(1.0, abs(t))
+        rows.append(_row(case.name, "t_rest", d, q["t_rest"]["tolerance"], same_n, same_scheme))
     return rows
+
+
+def _row(case, quantity, d, tolerance, same_n, same_scheme):
+    """A judged quantity: within its tolerance, and within round-off of the reference at the same N
+    when the port claims the same scheme."""
+    passed = d <= tolerance
+    note = ""
+    if same_scheme and not same_n <= judge.ROUND_OFF:
+        passed, note = False, f"same scheme: {same_n:.3g} from the reference at this N (round-off is {judge.ROUND_OFF:g})"
+    return Row(case, quantity, d, tolerance, passed, same_n=same_n, note=note)
 
 
 def table(rows):
@@ -113,7 +127,7 @@ def report(rows, port):
         return x if x is None or math.isfinite(x) else None  # JSON has no inf: an unmeasurable distance is null
 
     return {"port": port, "passed": not failed_cases(rows), "failed_cases": failed_cases(rows),
-            "safety": judge.SAFETY, "rows": [{**asdict(r), "distance": finite(r.distance)} for r in rows]}
+            "safety": judge.SAFETY, "rows": [{**asdict(r), "distance": finite(r.distance), "same_n": finite(r.same_n)} for r in rows]}
 
 
 def write_report(path, rows, port):
