@@ -54,15 +54,25 @@ def _earth_pressure(grid, du):
     return np.where(du >= 0.0, grid.k_active, grid.k_passive)
 
 
-def stretching(u, moving):
+# The slowest stretching or compression that counts as flow, as a fraction of the layer's fastest
+# speed per radian: a near-static part of a moving layer drifts by b₂ or rounding with |∂ū₂/∂ν|
+# ~1e-5 of it, and k_pass picked on that drift puts ninefold pressure jumps (φ = 30°) into a layer
+# that should be level, which then run away (the frictionless dam break, tests/solver/test_kt.py).
+STRETCHING_TOL = 1e-2
+
+
+def stretching(u, moving, dnu):
     """Δν × ∂ū₂/∂ν of the moving layer at every cell and face, for the choice of k (2.38).
 
     Only differences between two moving cells (m ≠ 0) count: a dry or resting neighbour has ū₂ = 0
     but is not part of the flow, and against it a spreading front would read as compressed (k_pass)
-    and a layer held at rest as stretched or compressed by round-off. A cell sums the one-sided
-    differences it has with moving neighbours (0 if none: at rest ∂ū₂/∂ν = 0, k_act); a face between
-    two moving cells takes their difference, a face beside a non-moving cell the moving side's own."""
+    and a layer held at rest as stretched or compressed by round-off. A difference below
+    ``STRETCHING_TOL`` Δν max|ū₂| (of the scene) is drift, not flow, and counts as 0 (k_act). A cell
+    sums the one-sided differences it has with moving neighbours (0 if none: at rest ∂ū₂/∂ν = 0,
+    k_act); a face between two moving cells takes their difference, a face beside a non-moving cell
+    the moving side's own."""
     fore = ahead(u) - u
+    fore = np.where(np.abs(fore) <= STRETCHING_TOL * dnu * np.max(np.abs(u), axis=-1, keepdims=True), 0.0, fore)
     fore_moving = moving & ahead(moving)
     ahead_term = np.where(fore_moving, fore, 0.0)
     cell = ahead_term + behind(ahead_term)  # behind(ahead_term): u_j − u_{j−1} where both move
@@ -127,7 +137,7 @@ def _cell_terms(q1, m, grid, q1_tol):
         return u, None, *kernels.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
                                             grid.c_beta_p, grid.epsilon, grid.omega_coriolis, grid.k_active,
                                             grid.tan_delta), grid.k_active
-    du_cell, du_face = stretching(u, m != 0.0)
+    du_cell, du_face = stretching(u, m != 0.0, grid.dnu)
     k = _earth_pressure(grid, du_cell)
     psi, S, friction = kernels.cell_terms(q1, m, v, grid.alpha_g2, grid.sqrt_g_b1, grid.sqrt_g_b2, grid.c_beta,
                                           grid.c_beta_p, grid.epsilon, grid.omega_coriolis, k, grid.tan_delta)
