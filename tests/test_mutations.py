@@ -1,0 +1,46 @@
+"""The mutation catalogue (verification/mutations.py) against the current tree."""
+
+from pathlib import Path
+import shutil
+
+import pytest
+
+from verification.mutations import CATALOGUE, StaleMutant, Mutant, apply, revert
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.mark.parametrize("mutant", CATALOGUE, ids=lambda m: m.name)
+def test_every_target_text_is_in_the_tree_exactly_once(mutant):
+    text = (ROOT / mutant.target).read_text()
+    assert text.count(mutant.original) == 1, mutant.original
+    assert mutant.mutated != mutant.original and mutant.kind in ("derivation", "numerics")
+
+
+def test_names_are_unique_and_the_catalogue_covers_issue_16():
+    assert len({m.name for m in CATALOGUE}) == len(CATALOGUE) >= 36
+
+
+def test_applying_and_reverting_is_exact(tmp_path):
+    for mutant in CATALOGUE:
+        target = tmp_path / mutant.target
+        if not target.exists():
+            target.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy(ROOT / mutant.target, target)
+    for mutant in CATALOGUE:
+        before = (tmp_path / mutant.target).read_bytes()
+        text = apply(mutant, tmp_path)
+        after = (tmp_path / mutant.target).read_text()
+        assert after == text.replace(mutant.original, mutant.mutated) and after != text
+        revert(mutant, tmp_path, text)
+        assert (tmp_path / mutant.target).read_bytes() == before
+
+
+def test_a_stale_target_fails_loudly(tmp_path):
+    (tmp_path / "a.py").write_text("x = 1\nx = 1\n")
+    with pytest.raises(StaleMutant, match="2 times"):
+        apply(Mutant("twice", "a.py", "x = 1", "x = 2", "-", "numerics"), tmp_path)
+    with pytest.raises(StaleMutant, match="0 times"):
+        apply(Mutant("gone", "a.py", "y = 1", "y = 2", "-", "numerics"), tmp_path)
+    with pytest.raises(StaleMutant, match="does not exist"):
+        apply(Mutant("moved", "b.py", "y = 1", "y = 2", "-", "numerics"), tmp_path)

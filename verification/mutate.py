@@ -1,0 +1,129 @@
+"""Run the mutation catalogue (``verification.mutations``) against the test suite.
+
+    python -m verification.mutate [--only NAME ...] [--jobs N] [--timeout S] [--report PATH]
+
+Each job copies the tree once to a scratch folder; each mutant is applied there, the suite run
+with ``pytest -x -q`` (the first failure stops it: caught), and the file put back. The
+generated-code freshness test is deselected (it catches every edit to a generated file by
+construction) and the generated-code oracle runs last, so a mutant whose first failure is the
+oracle was caught by no physics test. Writes reports/mutation.md (or ``--report``) from every
+outcome known (reports/mutation.json keeps them: a run of some mutants updates theirs).
+"""
+
+import argparse
+import os
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import asdict, dataclass
+import json
+from pathlib import Path
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+from verification.mutations import CATALOGUE, apply, revert
+
+ROOT = Path(__file__).resolve().parent.parent
+ORACLE = "tests/test_generated_oracle.py"
+FRESH = "tests/test_generated_fresh.py"
+# Physics first (the solver, then the package's own tests, then the derivation), the oracle last.
+ORDER = ("tests/solver", "tests/test_*.py", "tests/derivation", ORACLE)
+IGNORED = shutil.ignore_patterns(".git", "__pycache__", ".pytest_cache", ".hypothesis", ".benchmarks", "*.png",
+                                 "figures")
+
+
+@dataclass(frozen=True)
+class Outcome:
+    name: str
+    caught: bool
+    by: str | None  # the first failing test, "timeout", or None
+    seconds: float
+
+
+def suite_arguments(root):
+    """pytest's arguments: the test paths in ``ORDER`` (the oracle last), freshness deselected."""
+    paths = []
+    for pattern in ORDER:
+        found = sorted(str(p.relative_to(root)) for p in root.glob(pattern))
+        paths += [p for p in found if p not in (ORACLE, FRESH) or (p == ORACLE and pattern == ORACLE)]
+    return ["-x", "-q", "-p", "no:cacheprovider", "-o", "addopts=", "-rf", *paths]
+
+
+def first_failure(output):
+    """The test id of pytest's first FAILED or ERROR line, or None."""
+    match = re.search(r"^(?:FAILED|ERROR) (\S+)", output, re.MULTILINE)
+    return match.group(1) if match else None
+
+
+def run_mutant(mutant, root, timeout):
+    text = apply(mutant, root)
+    start = time.monotonic()
+    try:
+        done = subprocess.run([sys.executable, "-m", "pytest", *suite_arguments(root)], cwd=root, capture_output=True,
+                              text=True, timeout=timeout,
+                              env=os.environ | {"PYTHONDONTWRITEBYTECODE": "1", "HYPOTHESIS_PROFILE": "ci",
+                                                "MPLBACKEND": "Agg", "PYTHONPATH": str(root)})
+        by = first_failure(done.stdout + done.stderr)
+        caught = done.returncode != 0
+        if caught and by is None:
+            by = f"pytest exit {done.returncode}: " + (done.stdout + done.stderr).strip().splitlines()[-1][:120]
+    except subprocess.TimeoutExpired:
+        caught, by = True, "timeout"
+    finally:
+        revert(mutant, root, text)
+    return Outcome(mutant.name, caught, by, time.monotonic() - start)
+
+
+def run(mutants, jobs, timeout, log=print):
+    """Outcomes of ``mutants``, ``jobs`` scratch copies at a time, in catalogue order."""
+    outcomes = {}
+    with tempfile.TemporaryDirectory(prefix="regolith-mutate-") as scratch:
+        copies = [Path(scratch) / f"tree{i}" for i in range(jobs)]
+        for copy in copies:
+            shutil.copytree(ROOT, copy, ignore=IGNORED)
+        queue = list(mutants)
+
+        def worker(copy):
+            while queue:
+                mutant = queue.pop(0)
+                outcome = run_mutant(mutant, copy, timeout)
+                outcomes[mutant.name] = outcome
+                log(f"{mutant.name}: {'caught by ' + outcome.by if outcome.caught else 'SURVIVED'} "
+                    f"({outcome.seconds:.0f} s)")
+
+        with ThreadPoolExecutor(jobs) as pool:
+            list(pool.map(worker, copies))
+    return [outcomes[m.name] for m in mutants]
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m verification.mutate", description=__doc__.splitlines()[0])
+    parser.add_argument("--only", action="append", metavar="NAME", help="run only this mutant (repeatable)")
+    parser.add_argument("--jobs", type=int, default=1)
+    parser.add_argument("--timeout", type=float, default=1800.0, help="seconds per mutant (default 1800)")
+    parser.add_argument("--report", type=Path, default=ROOT / "reports" / "mutation.md")
+    args = parser.parse_args(argv)
+    names = {m.name for m in CATALOGUE}
+    unknown = sorted(set(args.only or ()) - names)
+    if unknown or args.jobs < 1:
+        print(f"--only: unknown mutant {unknown[0]} (see verification/mutations.py)" if unknown
+              else "--jobs: must be ≥ 1", file=sys.stderr)
+        return 2
+    mutants = [m for m in CATALOGUE if not args.only or m.name in args.only]
+    outcomes = run(mutants, args.jobs, args.timeout)
+    # The outcomes are kept beside the report, so that a run of a few mutants (--only) updates it.
+    results = args.report.with_suffix(".json")
+    known = json.loads(results.read_text()) if results.exists() else {}
+    known.update({o.name: asdict(o) for o in outcomes})
+    known = {m.name: known[m.name] for m in CATALOGUE if m.name in known}  # entries no longer catalogued go
+    results.write_text(json.dumps(known, indent=1) + "\n")
+    from verification.mutation_report import write_report
+    write_report(args.report, CATALOGUE, [Outcome(**known[m.name]) for m in CATALOGUE if m.name in known])
+    print(f"wrote {args.report} ({len(known)} of {len(CATALOGUE)} mutants run)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

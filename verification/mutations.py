@@ -1,0 +1,221 @@
+"""The mutation catalogue: plausible bugs, one text edit each, that the test suite must catch.
+
+Each ``Mutant`` names a file, an exact piece of its text (present exactly once), the text that
+replaces it, the paper equation (or numerical rule) it breaks and its kind:
+
+- ``derivation``: a bug in the derivation's output (``regolith_ref/_generated/``): a sign, a
+  factor, a missing term, a swapped argument. The generated-code oracle and freshness tests catch
+  every such edit by construction; the point is whether a *physics* test catches it too.
+- ``numerics``: a bug in the hand-written numerics (kt, stencils, friction, shedding, balanced,
+  mixture, timestepping, stepper, controller, admissibility, grid, equipotential).
+
+``python -m verification.mutate`` applies them one at a time to a scratch copy of the tree and runs
+the suite. A target text that is not found, or found more than once, is a stale catalogue and
+fails loudly (``apply``): files change under it, and the catalogue is updated with them
+(tests/test_mutations.py checks every entry against the current tree).
+"""
+
+from dataclasses import dataclass
+from pathlib import Path
+
+
+@dataclass(frozen=True)
+class Mutant:
+    name: str
+    target: str  # path relative to the repository root
+    original: str
+    mutated: str
+    breaks: str  # the paper equation or numerical rule
+    kind: str  # "derivation" or "numerics"
+
+
+class StaleMutant(LookupError):
+    """A mutant's original text is not in its target exactly once."""
+
+
+def apply(mutant, root):
+    """Apply ``mutant`` to the tree at ``root``; returns the original file text (for ``revert``)."""
+    path = Path(root) / mutant.target
+    if not path.is_file():
+        raise StaleMutant(f"{mutant.name}: {mutant.target} does not exist (renamed? update the catalogue)")
+    text = path.read_text()
+    count = text.count(mutant.original)
+    if count != 1:
+        raise StaleMutant(f"{mutant.name}: the original text occurs {count} times in {mutant.target} "
+                          f"(expected once; update the catalogue): {mutant.original!r}")
+    path.write_text(text.replace(mutant.original, mutant.mutated))
+    return text
+
+
+def revert(mutant, root, text):
+    """Put back the file text ``apply`` returned."""
+    (Path(root) / mutant.target).write_text(text)
+
+
+KERNELS = "regolith_ref/_generated/kernels.py"
+STATICS = "regolith_ref/_generated/statics.py"
+GRAVITY = "regolith_ref/_generated/gravity.py"
+GEOMETRY = "regolith_ref/_generated/geometry.py"
+BALANCE = "regolith_ref/_generated/balance.py"
+KT = "regolith_ref/kt.py"
+STENCILS = "regolith_ref/stencils.py"
+STEPPER = "regolith_ref/stepper.py"
+
+
+def _m(name, target, original, mutated, breaks, kind):
+    return Mutant(name, target, original, mutated, breaks, kind)
+
+
+CATALOGUE = (
+    # --- the derivation's output -------------------------------------------------------------
+    _m("momentum-tendency-sign", KERNELS, "R = L2 - L1*c*q1", "R = L2 + L1*c*q1",
+       "(4.1b): dm/dt = dq₂/dt − 2εωq₁ dq₁/dt", "derivation"),
+    _m("face-psi-coriolis-factor", KERNELS,
+       "f1 = inv_g*m_f\n    two_omega = 2*omega", "f1 = inv_g*m_f\n    two_omega = omega",
+       "(2.33b): ψ's Coriolis term 2ωū at the faces", "derivation"),
+    _m("face-pressure-sign", KERNELS, "p = c_p*kpsi*q1sq", "p = -c_p*kpsi*q1sq",
+       "(4.3): the pressure part of the momentum flux", "derivation"),
+    _m("mass-flux-missing-1/g", KERNELS, "f1 = inv_g*m_f", "f1 = m_f", "(4.2): mass flux m/g", "derivation"),
+    _m("speed-bound-missing-sqrt", KERNELS, "a = inv_g*(T + numpy.sqrt(abs(Z)))", "a = inv_g*T",
+       "the spectral radius of ∂F/∂q (KT local speed)", "derivation"),
+    _m("transport-missing-eoq", KERNELS, "f2 = inv_g*v*(eoq + m_f) + p", "f2 = inv_g*v*(m_f) + p",
+       "(4.3): transport flux ū(m + εωq₁²)/√g", "derivation"),
+    _m("curvature-source-sign", KERNELS, "curv = c_beta*v*(m + q1sq*two_eo)", "curv = -c_beta*v*(m + q1sq*two_eo)",
+       "(4.3): curvature source β ū(m + 2εωq₁²)/g^{3/2}", "derivation"),
+    _m("pressure-source-missing-1", KERNELS, "kb = c_beta_p*(k + 1)", "kb = c_beta_p*k",
+       "(4.3): pressure source ∝ (k + 1)", "derivation"),
+    _m("gravity-source-sign", KERNELS, "S = curv + pres + q1*sqrt_g_b2", "S = curv + pres - q1*sqrt_g_b2",
+       "(4.3) with (3.7): the tangential gravity source q₁√g b₂", "derivation"),
+    _m("friction-without-min-psi", KERNELS, "friction = ntan*q1*numpy.minimum(0, psi)", "friction = ntan*q1*psi",
+       "(2.7)–(2.8): the friction bound q₁|min(ψ, 0)| tan δ", "derivation"),
+    _m("cell-velocity-missing-1/sqrt_g", KERNELS, "    u = inv_sqrt_g*v\n    return (u, v)",
+       "    u = v\n    return (u, v)", "ū₂ = m/(√g q₁)", "derivation"),
+    _m("k-passive-cos-delta", STATICS, "+ 1)/numpy.cos(phi)**2 - 1", "+ 1)/numpy.cos(delta)**2 - 1",
+       "(2.38): k_pass", "derivation"),
+    _m("k-active-root-sign", STATICS, "numpy.sin(delta + phi)) + 1) - 1", "numpy.sin(delta + phi)) - 1) - 1",
+       "(2.38): k_act", "derivation"),
+    _m("b2-sign", GRAVITY, "_x0*(-omega**2 + omega_th_sq)*numpy.cos(nu)", "_x0*(omega**2 - omega_th_sq)*numpy.cos(nu)",
+       "(3.7): b₂ ∝ (ω_th² − ω²) sin ν cos ν", "derivation"),
+    _m("b1-centrifugal-sign", GRAVITY, "- A2*_x1 + omega**2)", "- A2*_x1 - omega**2)",
+       "(3.2): b₁'s centrifugal term", "derivation"),
+    _m("metric-cos-for-sin", GEOMETRY, "return numpy.sin(nu)**2 + numpy.sinh(mu_e)**2",
+       "return numpy.cos(nu)**2 + numpy.sinh(mu_e)**2", "(2.12): g = sinh²μ_E + sin²ν", "derivation"),
+    _m("beta-sign", GEOMETRY, "return numpy.sin(nu)*numpy.cos(nu)", "return -numpy.sin(nu)*numpy.cos(nu)",
+       "(2.14b): β = sin ν cos ν", "derivation"),
+    _m("big-speed-factor-squared", BALANCE, "return Phi*(1 - eta) + 1", "return Phi**2*(1 - eta) + 1",
+       "(5.5)–(5.6): big grains at 1 + (1 − η)Φ̄", "derivation"),
+    _m("small-flux-eta-sign", BALANCE, "return F1*Phi*(-(1 - Phi)*(1 - eta) + 1)",
+       "return F1*Phi*(-(1 - Phi)*(1 + eta) + 1)", "(5.6): small-grain flux", "derivation"),
+    _m("equipotential-particular-sign", BALANCE, "return (-omega**2 + omega_th_sq)/(A2_minus_A1*epsilon",
+       "return (omega**2 + omega_th_sq)/(A2_minus_A1*epsilon", "(4.4): P = (ω_th² − ω²)/(εα(A₂ − A₁))",
+       "derivation"),
+    _m("yield-drive-slope-sign", BALANCE, "epsilon*(dh*k + h*(", "epsilon*(-dh*k + h*(",
+       "(3.6): the drive b₂/b₁ + εk(h′ + c_k h)", "derivation"),
+    _m("flux-pressure-half", BALANCE, "return -1/2*epsilon*k*psi*q1**2/g", "return -epsilon*k*psi*q1**2/g",
+       "(4.3): pressure −½εkψq₁²/g (the face-by-face yield)", "derivation"),
+    # --- the numerics ---------------------------------------------------------------------------
+    _m("k-act-pass-swapped", KT, "np.where(du >= 0.0, grid.k_active, grid.k_passive)",
+       "np.where(du >= 0.0, grid.k_passive, grid.k_active)", "(2.38): k_act stretching, k_pass compressed",
+       "numerics"),
+    _m("k-at-rest-passive", KT, "np.where(du >= 0.0, grid.k_active", "np.where(du > 0.0, grid.k_active",
+       "(2.38): at rest ∂ū/∂ν = 0 takes k_act", "numerics"),
+    _m("stretching-against-dry", KT, "fore_moving = moving & ahead(moving)", "fore_moving = moving | ahead(moving)",
+       "(2.38): ∂ū₂/∂ν of the moving layer only", "numerics"),
+    _m("stretching-no-tolerance", KT, "STRETCHING_TOL = 1e-2", "STRETCHING_TOL = 0.0",
+       "(2.38): drift is not compression (the φ > δ dam break)", "numerics"),
+    _m("stretching-one-sided-cell", KT, "cell = ahead_term + behind(ahead_term)", "cell = ahead_term",
+       "(2.38): a cell's ∂ū₂/∂ν from both neighbours", "numerics"),
+    _m("holding-twice-the-bound", KT, "return np.abs(drive) <= bound", "return np.abs(drive) <= 2.0 * bound",
+       "(3.6): friction holds |drive| ≤ bound", "numerics"),
+    _m("face-drive-gradient-sign", KT, "return (p - ahead(p)) / grid.dnu", "return (ahead(p) - p) / grid.dnu",
+       "(3.6): the pressure gradient across a face", "numerics"),
+    _m("face-drive-dry-cells-feel-force", KT,
+       "q1, S, friction = (np.where(dry, 0.0, x) for x in (q1, S, friction))",
+       "q1, S, friction = (x for x in (q1, S, friction))", "the face-by-face yield: a dry cell feels no force",
+       "numerics"),
+    _m("front-one-sided", KT, "front = (dry & ~rest_r) | (~rest & dry_r)", "front = (dry & ~rest_r)",
+       "a wet/dry front keeps the central flux on both sides", "numerics"),
+    _m("upwind-into-left-sign", KT, "into_l = upwind & rest & (f1_r < 0.0)", "into_l = upwind & rest & (f1_r > 0.0)",
+       "upwind entry into a resting cell", "numerics"),
+    _m("closed-face-pressures-swapped", KT, "np.where(closed, p[0], H2), np.where(closed, p[1], H2)",
+       "np.where(closed, p[1], H2), np.where(closed, p[0], H2)", "a closed face gives each cell its own pressure",
+       "numerics"),
+    _m("mass-flux-difference-sign", KT, "L1 = (behind(H1) - H1) / grid.dnu", "L1 = (H1 - behind(H1)) / grid.dnu",
+       "(4.2): −(H_{j+½} − H_{j−½})/Δν", "numerics"),
+    _m("source-sign", KT, "L2 = (behind(H2_in) - H2_out) / grid.dnu + S", "L2 = (behind(H2_in) - H2_out) / grid.dnu - S",
+       "(4.3): + S(q_j)", "numerics"),
+    _m("one-sided-local-speed", KT, "a = np.maximum(a_f[0], a_f[1])", "a = a_f[0]",
+       "KT (2000, (4.5)): a_{j+½} = max over both sides", "numerics"),
+    _m("central-flux-antidiffusion", STENCILS, "0.5 * (f_l + f_r) - 0.5 * a * (w_r - w_l)",
+       "0.5 * (f_l + f_r) + 0.5 * a * (w_r - w_l)", "KT (2000, (4.4)): the central flux", "numerics"),
+    _m("minmod-theta-1.2", STENCILS, "    if theta == 1.0:\n        return minmod2(back, fore)",
+       "    if theta == 1.0:\n        return minmod3(1.2 * back, 0.5 * (back + fore), 1.2 * fore)",
+       "KT (2000, (2.10)): minmod θ = 1 by default", "numerics"),
+    _m("face-full-slope", STENCILS, "half = 0.5 * slopes(w, limiter, theta)", "half = slopes(w, limiter, theta)",
+       "piecewise-linear reconstruction q ± Δν q′/2", "numerics"),
+    _m("ahead-is-behind", STENCILS, "return np.concatenate((x[..., 1:], x[..., :1]), axis=-1)",
+       "return np.concatenate((x[..., -1:], x[..., :-1]), axis=-1)", "the stencil's shift x_{j+1}", "numerics"),
+    _m("minmod-is-maxmod", STENCILS, "return np.maximum(np.minimum(a, b), 0.0) + np.minimum(np.maximum(a, b), 0.0)",
+       "return np.maximum(np.maximum(a, b), 0.0) + np.minimum(np.minimum(a, b), 0.0)", "the minmod limiter (TVD)",
+       "numerics"),
+    _m("friction-doubled", "regolith_ref/friction.py", "np.clip(m_star, -impulse, impulse)",
+       "np.clip(m_star, -2 * impulse, 2 * impulse)", "(2.7)–(2.8): the friction impulse τf", "numerics"),
+    _m("shedding-at-psi-0.01", STEPPER, "lifting = tend.psi >= 0.0", "lifting = tend.psi >= 0.01",
+       "§3.1: shedding where ψ ≥ 0", "numerics"),
+    _m("shedding-switch-ignored", STEPPER, "lost = self.grid.shedding & active[:, None]", "lost = active[:, None]",
+       "physics.shedding = false keeps every grain", "numerics"),
+    _m("ledger-mass-without-dnu", "regolith_ref/shedding.py", "ledger.mass.append(float(q1[b, j] * dnu))",
+       "ledger.mass.append(float(q1[b, j]))", "the shed ledger: mass Σ q₁Δν", "numerics"),
+    _m("ledger-prograde-retrograde-swapped", "regolith_ref/shedding.py", "mass[np.sign(u) == sign]",
+       "mass[np.sign(u) == -sign]", "the shed ledger's prograde/retrograde buckets", "numerics"),
+    _m("ssp-rk3-weight", "regolith_ref/timestepping.py", '"ssp-rk3": (0.0, 0.75, 1.0 / 3.0)',
+       '"ssp-rk3": (0.0, 0.75, 0.5)', "Shu–Osher SSP(3,3) weights", "numerics"),
+    _m("positivity-cfl-1", "regolith_ref/timestepping.py", "POSITIVITY_CFL = 0.5", "POSITIVITY_CFL = 1.0",
+       "KT (2000, §3): τ a ≤ Δν/2 in every stage keeps q₁ ≥ 0", "numerics"),
+    _m("stage-time", "regolith_ref/timestepping.py", "c = (1.0 - a) * (c + 1.0)", "c = a * (c + 1.0)",
+       "the stage times of the Shu–Osher form", "numerics"),
+    _m("dry-fraction-100x", "regolith_ref/grid.py", "DRY_FRACTION = 1e-6", "DRY_FRACTION = 1e-4",
+       "the dry tolerance (Kurganov & Petrova 2007)", "numerics"),
+    _m("stopped-cell-averaged", STEPPER,
+       "m = m_euler if a == 0.0 else np.where(m_euler == 0.0, 0.0, a * m_0 + (1.0 - a) * m_euler)",
+       "m = m_euler if a == 0.0 else a * m_0 + (1.0 - a) * m_euler", "(2.8): a cell friction stops stays at rest",
+       "numerics"),
+    _m("dry-cells-keep-momentum", STEPPER, "m = np.where(q1 < dry, 0.0, m)", "m = m",
+       "a dry cell carries no momentum", "numerics"),
+    _m("step-twice-cfl", STEPPER, "tau = np.where(speed > 0.0, self.cfl * self.grid.dnu / speed, np.inf)",
+       "tau = np.where(speed > 0.0, 2.0 * self.cfl * self.grid.dnu / speed, np.inf)", "Δt = cfl Δν/a",
+       "numerics"),
+    _m("rest-held-by-twice-friction", "regolith_ref/controller.py", "held = (np.abs(tend.R) <= tend.friction)",
+       "held = (np.abs(tend.R) <= 2.0 * tend.friction)", "(3.6): rest where the drive is within friction",
+       "numerics"),
+    _m("rest-ignores-mass-flux", "regolith_ref/controller.py", "return still & np.all((tend.L1 == 0.0) & held, axis=-1)",
+       "return still & np.all(held, axis=-1)", "rest is a fixed point: no mass flux either", "numerics"),
+    _m("admissible-face-ratio-2", "regolith_ref/admissibility.py", "self.max_face_ratio <= 1.0 + ROUNDING",
+       "self.max_face_ratio <= 2.0 + ROUNDING", "(3.6) on the final state", "numerics"),
+    _m("admissible-judges-wet-pairs-only", "regolith_ref/admissibility.py",
+       "judged = rest & ahead(rest) & (wet | ahead(wet))", "judged = rest & ahead(rest) & (wet & ahead(wet))",
+       "(3.6) at a deposit's edge", "numerics"),
+    _m("balanced-level-no-tolerance", "regolith_ref/balanced.py", "64 * np.finfo(float).eps * np.abs(C)",
+       "0 * np.finfo(float).eps * np.abs(C)", "(4.4) well balanced: a level C to round-off", "numerics"),
+    _m("balanced-source-sign", "regolith_ref/balanced.py", "return (p_plus - p_minus) / grid.dnu, S_rest",
+       "return (p_minus - p_plus) / grid.dnu, S_rest", "(4.4) well balanced: the face-pressure source", "numerics"),
+    _m("mixture-face-weights-swapped", "regolith_ref/mixture.py",
+       "np.clip(phi - d * w_plus, 0.0, 1.0), np.clip(phi + d * w_minus, 0.0, 1.0)",
+       "np.clip(phi - d * w_minus, 0.0, 1.0), np.clip(phi + d * w_plus, 0.0, 1.0)",
+       "(5.6): face fractions that conserve q₃", "numerics"),
+    _m("mixture-slope-bound-max", "regolith_ref/mixture.py", "bound = np.minimum(phi, 1.0 - phi)",
+       "bound = np.maximum(phi, 1.0 - phi)", "(5.6): 0 ≤ Φ̄ ≤ 1 at the faces", "numerics"),
+    _m("mixture-speed-never-bounded", "regolith_ref/mixture.py", "both = (phi_f > 0.0) & (phi_f < 1.0)",
+       "both = (phi_f > 0.0) & (phi_f < 0.0)", "§5: the local speed bounds the big grains'", "numerics"),
+    _m("grid-k-never-varies", "regolith_ref/grid.py", "k_varies=bool(np.any(k_active != k_passive))",
+       "k_varies=False", "(2.38): k follows the flow where φ > δ", "numerics"),
+    _m("grid-sin-delta", "regolith_ref/grid.py", "tan_delta=column(lambda b, s: math.tan(math.radians(s.delta_deg)))",
+       "tan_delta=column(lambda b, s: math.sin(math.radians(s.delta_deg)))", "(2.7): Coulomb friction tan δ",
+       "numerics"),
+    _m("grid-coriolis-switch-ignored", "regolith_ref/grid.py", "s.omega if s.coriolis else 0.0", "s.omega",
+       "physics.coriolis = false removes the Coriolis terms", "numerics"),
+    _m("equipotential-mass-without-dnu", "regolith_ref/equipotential.py",
+       "return float(np.sum(balance.mass_from_depth(depth(h0), g)) * dnu) - mass",
+       "return float(np.sum(balance.mass_from_depth(depth(h0), g))) - mass", "(4.4): C fixed by the mass",
+       "numerics"),
+)
