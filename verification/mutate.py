@@ -5,7 +5,8 @@
 Each job copies the tree once to a scratch folder; each mutant is applied there, the suite run
 with ``pytest -x -q`` (the first failure stops it: caught), and the file put back. The
 generated-code freshness test is deselected (it catches every edit to a generated file by
-construction) and the generated-code oracle runs last, so a mutant whose first failure is the
+construction), and so is the catalogue's own test (it checks the unmutated tree); the
+generated-code oracle runs last, so a mutant whose first failure is the
 oracle was caught by no physics test. Writes reports/mutation.md (or ``--report``) from every
 outcome known (reports/mutation.json keeps them: a run of some mutants updates theirs).
 """
@@ -28,6 +29,7 @@ from verification.mutations import CATALOGUE, apply, revert
 ROOT = Path(__file__).resolve().parent.parent
 ORACLE = "tests/test_generated_oracle.py"
 FRESH = "tests/test_generated_fresh.py"
+CATALOGUE_TEST = "tests/test_mutations.py"  # checks the unmutated tree: every mutant would fail it
 # Physics first (the solver, then the package's own tests, then the derivation), the oracle last.
 ORDER = ("tests/solver", "tests/test_*.py", "tests/derivation", ORACLE)
 IGNORED = shutil.ignore_patterns(".git", "__pycache__", ".pytest_cache", ".hypothesis", ".benchmarks", "*.png",
@@ -47,7 +49,7 @@ def suite_arguments(root):
     paths = []
     for pattern in ORDER:
         found = sorted(str(p.relative_to(root)) for p in root.glob(pattern))
-        paths += [p for p in found if p not in (ORACLE, FRESH) or (p == ORACLE and pattern == ORACLE)]
+        paths += [p for p in found if p not in (ORACLE, FRESH, CATALOGUE_TEST) or (p == ORACLE and pattern == ORACLE)]
     return ["-x", "-q", "-p", "no:cacheprovider", "-o", "addopts=", "-rf", *paths]
 
 
