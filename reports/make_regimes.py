@@ -4,9 +4,9 @@ Run from the repository root:
 
     python reports/make_regimes.py
 
-All physics comes from the public API of ``regolith_ref.Body``; this script only samples it,
-finds roots/bisections of its outputs, plots and writes the report. No model formula is typed
-here. Every number quoted in the markdown is computed below.
+The numbers, curves and verdicts come from ``verification.regimes`` (computed from the public API
+of ``regolith_ref.Body`` and checked there; tests/test_regimes.py); this script only draws them
+and writes the prose. No model formula is typed here.
 """
 
 import math
@@ -21,16 +21,16 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from regolith_ref import Body  # noqa: E402
+from verification import regimes  # noqa: E402
+from verification.regimes import GAMMAS, MU_E, nan_if_none  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 FIG_DIR = os.path.join(HERE, "figures", "regimes")
 FIG_REL = "figures/regimes"
 MD_PATH = os.path.join(HERE, "regimes.md")
 
-MU_E = 0.4
 FIGSIZE = (6.4, 4.2)
 DPI = 120
-GAMMAS = np.linspace(0.02, 0.98, 241)  # γ grid for the landscapes, endpoints avoided
 OMEGA_EQ_LABEL = r"$\omega\,\gamma^{1/4}$ (equal-area units)"
 OMEGA_LABEL = r"$\omega$ (paper's units)"
 DELTA_COLORS = {5: "tab:blue", 10: "tab:orange", 20: "tab:green", 30: "tab:red",
@@ -54,30 +54,6 @@ def save(fig, name):
     return f"{FIG_REL}/{name}"
 
 
-def bisect(pred, lo, hi, iters=60):
-    """Smallest x in [lo, hi] with pred(x) true, assuming pred is false..true monotone."""
-    for _ in range(iters):
-        mid = 0.5 * (lo + hi)
-        if pred(mid):
-            hi = mid
-        else:
-            lo = mid
-    return hi
-
-
-def root(f, lo, hi, iters=80):
-    """A sign change of f in [lo, hi] by bisection."""
-    flo = f(lo)
-    for _ in range(iters):
-        mid = 0.5 * (lo + hi)
-        fm = f(mid)
-        if (fm > 0) == (flo > 0):
-            lo, flo = mid, fm
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
-
-
 def f3(x):
     return "—" if x is None or math.isnan(x) else f"{x:.3f}"
 
@@ -91,49 +67,22 @@ def yes(flag):
     return "yes" if flag else "no"
 
 
-def nan_if_none(x):
-    return math.nan if x is None else x
-
-
-BODIES = [Body.from_axes_ratio(float(g)) for g in GAMMAS]
-FACTOR = np.array([b.equal_area_rate_factor for b in BODIES])
-W_SH = np.array([b.omega_sh for b in BODIES])
-W_SH_MINOR = np.array([b.omega_sh_minor for b in BODIES])
-W_TH = np.array([b.omega_th for b in BODIES])
-
-
-def band_arrays(delta):
-    bands = [b.static_band(float(delta)) for b in BODIES]
-    return (np.array([s.omega_minus for s in bands]), np.array([s.omega_plus for s in bands]),
-            np.array([nan_if_none(s.nu_c_minus) for s in bands]),
-            np.array([s.nu_c_plus for s in bands]))
+def landscape():
+    """The γ grid's bodies and thresholds, computed once per run (not at import)."""
+    global LAND, FACTOR, W_SH, W_SH_MINOR, W_TH
+    LAND = regimes.landscape()
+    FACTOR, W_SH, W_SH_MINOR, W_TH = LAND.factor, LAND.w_sh, LAND.w_sh_minor, LAND.w_th
 
 
 # --- the μ_E = 0.4 table -------------------------------------------------------------------
 def table_section():
-    b = Body(MU_E)
-    rows = [
-        ("e", b.e, 0.93, 2, "0.93"),
-        ("γ", b.gamma, 0.38, 2, "0.38"),
-        ("A₁", b.A1, None, None, "—"),
-        ("A₂", b.A2, None, None, "—"),
-        ("ω_sh = √A₁", b.omega_sh, 1.06, 2, "1.06"),
-        ("√A₂ (ω_sh^minor)", b.omega_sh_minor, 2.21, 2, "≈ 2.21"),
-        ("ω_th", b.omega_th, 0.66 * 1.06, 2, "≈ 0.70 (= 0.66 × 1.06, implied)"),
-        ("ω_th / ω_sh", b.omega_th / b.omega_sh, 0.66, 2, "0.66"),
-        ("γ^{1/4} (equal-area factor)", b.equal_area_rate_factor, None, None, "—"),
-    ]
+    found = regimes.table(Body(MU_E))
     lines = ["| quantity | ours | paper | agrees to the paper's printed digits |",
              "|---|---|---|---|"]
-    all_ok = True
-    for name, ours, paper, digits, paper_txt in rows:
-        if paper is None:
-            ok_txt = "(not printed)"
-        else:
-            ok = abs(round(ours, digits) - round(paper, digits)) < 0.5 * 10 ** -digits
-            all_ok &= ok
-            ok_txt = yes(ok)
+    for name, ours, paper, digits, paper_txt, agrees in found.values["rows"]:
+        ok_txt = "(not printed)" if agrees is None else yes(agrees)
         lines.append(f"| {name} | {ours:.4f} | {paper_txt} | {ok_txt} |")
+    all_ok = found.holds
     text = ("## The body μ_E = 0.4 against the paper's printed values\n\n"
             + "\n".join(lines) + "\n\n"
             + ("All printed values are reproduced to the digits the paper gives."
@@ -145,19 +94,11 @@ def table_section():
 # --- figure 4(a) ---------------------------------------------------------------------------
 def fig4a():
     b = Body(MU_E)
-    w = np.linspace(0.0, 2.6, 521)
-    b1_major = np.array([float(b.b1(0.0, x)) for x in w])
-    b1_minor = np.array([float(b.b1(math.pi / 2, x)) for x in w])
-    z_major = root(lambda x: float(b.b1(0.0, x)), 0.0, 2.6)
-    z_minor = root(lambda x: float(b.b1(math.pi / 2, x)), 0.0, 2.6)
-    # b₁ < 0 everywhere below ω_sh: sample ν for ω just below ω_sh
-    nus = np.linspace(0.0, 2 * math.pi, 721)
-    neg_below = bool(np.all(b.b1(nus, 0.999 * b.omega_sh) < 0))
-    # between ω_sh and √A2: positive near the major axis, negative at the minor axis
-    mid = 0.5 * (b.omega_sh + b.omega_sh_minor)
-    b1_mid = b.b1(nus, mid)
-    frac_shed_mid = float(np.mean(b1_mid > 0))
-    pos_above = bool(np.all(b.b1(nus, 1.001 * b.omega_sh_minor) > 0))
+    found = regimes.fig4a(b)
+    v = found.values
+    w, b1_major, b1_minor, mid = v["w"], v["b1_major"], v["b1_minor"], v["mid"]
+    z_major, z_minor, neg_below, pos_above, frac_shed_mid = (v[k] for k in ("z_major", "z_minor", "neg_below",
+                                                                             "pos_above", "frac_shed_mid"))
 
     fig, ax = plt.subplots(figsize=FIGSIZE)
     ax.axvspan(0, b.omega_sh, color="tab:green", alpha=0.08)
@@ -184,10 +125,7 @@ def fig4a():
     ax.set_title(rf"Fig. 4(a): $b_1$ at the axis ends, $\mu_E={MU_E}$ ($\gamma={b.gamma:.3f}$)")
     ax.legend(loc="center left")
     png = save(fig, "fig4a_b1_axes.png")
-
-    ok = (abs(z_major - b.omega_sh) < 1e-9 and abs(z_minor - b.omega_sh_minor) < 1e-9
-          and round(b.omega_sh, 2) == 1.06 and round(b.omega_sh_minor, 2) == 2.21
-          and neg_below and pos_above and 0 < frac_shed_mid < 1)
+    ok = found.holds
     text = f"""## Figure 4(a): normal gravity at the axis ends
 
 ![fig 4a]({png})
@@ -206,7 +144,7 @@ b₁ > 0 at every sampled ν: {yes(pos_above)}.
 
 **Verdict: {"reproduced" if ok else "differs"}.**
 """
-    return text, ("reproduced" if ok else "differs (see section)")
+    return text, found.verdict
 
 
 # --- figure 4(b) ---------------------------------------------------------------------------
@@ -214,15 +152,8 @@ def fig4b():
     y_sh = W_SH * FACTOR
     y_minor = W_SH_MINOR * FACTOR
     ytop = 3.0
-    gap = (W_SH_MINOR - W_SH) / W_SH
-    probe = [0.1, 0.5, 0.9, 0.98, 0.999, 0.999999]
-    probe_gap = []
-    for g in probe:
-        b = Body.from_axes_ratio(g)
-        probe_gap.append((g, (b.omega_sh_minor - b.omega_sh) / b.omega_sh,
-                          b.omega_sh * b.equal_area_rate_factor))
-    gap_decreasing = bool(np.all(np.diff(gap) < 0))
-    ordered = bool(np.all(W_SH_MINOR > W_SH))
+    found = regimes.fig4b(LAND)
+    probe_gap, gap_decreasing, ordered = (found.values[k] for k in ("probe_gap", "gap_decreasing", "ordered"))
 
     fig, ax = plt.subplots(figsize=FIGSIZE)
     ax.fill_between(GAMMAS, 0, y_sh, color="tab:green", alpha=0.10)
@@ -248,7 +179,7 @@ def fig4b():
     ax.legend(loc="lower right")
     png = save(fig, "fig4b_shedding_landscape.png")
 
-    ok = gap_decreasing and ordered and probe_gap[-1][1] < 1e-4
+    ok = found.holds
     rows = "\n".join(f"| {g:g} | {r:.2e} | {y:.4f} |" for g, r, y in probe_gap)
     text = f"""## Figure 4(b): shedding landscape (γ, ω), constant area
 
@@ -270,26 +201,19 @@ At sample γ, up to and beyond the plotted grid's end γ = 0.98:
 
 **Verdict: {"reproduced" if ok else "differs"}** (the two curves merge as γ → 1).
 """
-    return text, ("reproduced" if ok else "differs (see section)")
+    return text, found.verdict
 
 
 # --- figure 5(a) ---------------------------------------------------------------------------
 def fig5a():
     b = Body(MU_E)
-    nus = [(math.pi / 12, r"$\pi/12$"), (math.pi / 6, r"$\pi/6$"), (math.pi / 4, r"$\pi/4$"),
-           (math.pi / 3, r"$\pi/3$"), (5 * math.pi / 12, r"$5\pi/12$")]
-    w = np.linspace(0.0, b.omega_sh, 301)
-    crossings = []
-    signs_ok = True
+    found = regimes.fig5a(b)
+    w, crossings, signs_ok = found.values["w"], found.values["crossings"], found.values["signs_ok"]
+    labels = [r"$\pi/12$", r"$\pi/6$", r"$\pi/4$", r"$\pi/3$", r"$5\pi/12$"]
     fig, ax = plt.subplots(figsize=FIGSIZE)
-    for (nu, label), color in zip(nus, ["tab:blue", "tab:orange", "tab:green", "tab:red",
-                                        "tab:purple"]):
-        vals = np.array([float(b.b2(nu, x)) for x in w])
+    for vals, label, color in zip(found.values["curves"], labels, ["tab:blue", "tab:orange", "tab:green", "tab:red",
+                                                                   "tab:purple"]):
         ax.plot(w, vals, color=color, label=rf"$\nu=${label}")
-        crossings.append(root(lambda x, nu=nu: float(b.b2(nu, x)), 0.0, b.omega_sh))
-        below = w < b.omega_th - 1e-6
-        above = w > b.omega_th + 1e-6
-        signs_ok = signs_ok and bool(np.all(vals[below] > 0)) and bool(np.all(vals[above] < 0))
     ax.axhline(0, color="k", lw=0.6)
     ax.axvline(b.omega_th, color="k", ls="--", lw=0.8)
     ax.text(b.omega_th, ax.get_ylim()[0] * 0.9,
@@ -302,9 +226,7 @@ def fig5a():
     ax.legend(loc="upper right")
     png = save(fig, "fig5a_b2_vs_omega.png")
 
-    spread = max(crossings) - min(crossings)
-    worst = max(abs(c - b.omega_th) for c in crossings)
-    ok = signs_ok and worst < 1e-9 and round(b.omega_th / b.omega_sh, 2) == 0.66 and round(b.omega_th, 2) == 0.70
+    spread, worst, ok = found.values["spread"], found.values["worst"], found.holds
     cross_txt = ", ".join(f"{c:.9f}" for c in crossings)
     text = f"""## Figure 5(a): tangential gravity against ω
 
@@ -320,15 +242,15 @@ below ω_th and b₂ < 0 above it at all five ν: {yes(signs_ok)}.
 
 **Verdict: {"reproduced" if ok else "differs"}.**
 """
-    return text, ("reproduced" if ok else "differs (see section)")
+    return text, found.verdict
 
 
 # --- figure 5(b) ---------------------------------------------------------------------------
 def fig5b():
     y_th = W_TH * FACTOR
     y_sh = W_SH * FACTOR
-    ratio = W_TH / W_SH
-    ok_order = bool(np.all(ratio < 1))
+    found = regimes.fig5b(LAND)
+    ratio, ok_order, agree, checks = (found.values[k] for k in ("ratio", "ok_order", "agree", "checks"))
     ytop = 1.5
     fig, ax = plt.subplots(figsize=FIGSIZE)
     ax.fill_between(GAMMAS, 0, y_th, color="tab:blue", alpha=0.10)
@@ -350,15 +272,7 @@ def fig5b():
     ax.legend(loc="lower right")
     png = save(fig, "fig5b_migration_landscape.png")
 
-    # regime() on a smooth body agrees with the curves
-    checks = 0
-    agree = 0
-    for b, wth, wsh in zip(BODIES[::8], W_TH[::8], W_SH[::8]):
-        for w, want in ((0.9 * wth, "pre-critical"), (0.5 * (wth + wsh), "post-critical"),
-                        (1.05 * wsh, "shedding")):
-            checks += 1
-            agree += b.regime(float(w), 0.0) == want
-    ok = ok_order and agree == checks
+    ok = found.holds
     text = f"""## Figure 5(b): migration landscape (δ = 0), constant area
 
 ![fig 5b]({png})
@@ -375,13 +289,14 @@ shedding in {agree} of {checks} cases.
 
 **Verdict: {"reproduced" if ok else "differs"}.**
 """
-    return text, ("reproduced" if ok else "differs (see section)")
+    return text, found.verdict
 
 
 # --- figure 6 ------------------------------------------------------------------------------
 def fig6():
-    deltas = [5, 10, 20, 30]
-    data = {d: band_arrays(d) for d in deltas}
+    found = regimes.fig6(LAND, Body(MU_E))
+    v = found.values
+    deltas, data = v["deltas"], v["data"]
     fig, ax = plt.subplots(figsize=FIGSIZE)
     for d in deltas:
         wm, wp, ncm, ncp = data[d]
@@ -406,33 +321,17 @@ def fig6():
     ax.legend(loc="upper left", ncol=2)
     png = save(fig, "fig6_critical_angles.png")
 
-    # Trends with δ at each γ where both neighbours are defined.
-    plus_pairs = plus_ok = minus_pairs = minus_ok = 0
-    for d0, d1 in zip(deltas[:-1], deltas[1:]):
-        p0, p1 = data[d0][3], data[d1][3]
-        plus_pairs += p0.size
-        plus_ok += int(np.sum(p1 < p0))
-        m0, m1 = data[d0][2], data[d1][2]
-        both = ~np.isnan(m0) & ~np.isnan(m1)
-        minus_pairs += int(both.sum())
-        minus_ok += int(np.sum(m1[both] > m0[both]))
-    none_from = {}
-    for d in deltas:
-        ncm = data[d][2]
-        nan = np.isnan(ncm)
-        none_from[d] = GAMMAS[nan.argmax()] if nan.any() else None
-    b = Body(MU_E)
-    rows = []
-    b0 = b.static_band(0.0)
-    rows.append(f"| 0° | {b0.nu_c_plus:.3f} | {b0.nu_c_minus:.3f} | {b0.omega_minus:.3f} |")
-    for d in deltas:
-        s = b.static_band(float(d))
+    plus_pairs, plus_ok, minus_pairs, minus_ok, none_from = (v[k] for k in ("plus_pairs", "plus_ok", "minus_pairs",
+                                                                            "minus_ok", "none_from"))
+    (_, b0), *bands = v["bands"]
+    rows = [f"| 0° | {b0.nu_c_plus:.3f} | {b0.nu_c_minus:.3f} | {b0.omega_minus:.3f} |"]
+    for d, s in bands:
         rows.append(f"| {d}° | {s.nu_c_plus:.3f} | {f3(nan_if_none(s.nu_c_minus))} | "
                     f"{s.omega_minus:.3f} |")
     none_txt = "; ".join(
         f"δ = {d}°: γ ≥ {none_from[d]:.3f}" if none_from[d] is not None else f"δ = {d}°: never"
         for d in deltas)
-    ok = plus_ok == plus_pairs and minus_ok == minus_pairs
+    ok = found.holds
     text = f"""## Figure 6: critical angles ν_c± against γ
 
 ![fig 6]({png})
@@ -454,28 +353,18 @@ names no physical yield point, so it is drawn dotted. At μ_E = 0.4:
 
 **Verdict: {"reproduced" if ok else "differs"}** (both trends with δ hold on the grid).
 """
-    return text, ("reproduced" if ok else "differs (see section)")
+    return text, found.verdict
 
 
 # --- figure 7(a) ---------------------------------------------------------------------------
 def fig7a():
-    delta = 20.0
-    wm, wp, _, _ = band_arrays(delta)
     ytop = 1.5
+    b = Body(MU_E)
+    found = regimes.fig7a(LAND, b, ytop)
+    v = found.values
+    wm, wp, gs, ys, grid, counts = (v[k] for k in ("wm", "wp", "gs", "ys", "codes", "counts"))
     fig, ax = plt.subplots(figsize=FIGSIZE)
     # Background from Body.regime on a grid in (γ, ω γ^{1/4}).
-    gs = np.linspace(0.02, 0.98, 121)
-    ys = np.linspace(0.0, ytop, 121)
-    codes = {"pre-critical": 0, "critical": 1, "post-critical": 2, "shedding": 3}
-    grid = np.empty((ys.size, gs.size))
-    counts = dict.fromkeys(codes, 0)
-    for j, g in enumerate(gs):
-        body = Body.from_axes_ratio(float(g))
-        f = body.equal_area_rate_factor
-        for i, y in enumerate(ys):
-            r = body.regime(float(y / f), delta)
-            grid[i, j] = codes[r]
-            counts[r] += 1
     from matplotlib.colors import ListedColormap
     cmap = ListedColormap(["#cfe2f3", "#d9ead3", "#fce5cd", "#f4cccc"])
     ax.pcolormesh(gs, ys, grid, cmap=cmap, vmin=-0.5, vmax=3.5, shading="nearest",
@@ -490,7 +379,6 @@ def fig7a():
     ax.text(0.25, 0.5 * (wp[k] + W_SH[k]) * FACTOR[k], "C", fontsize=12, weight="bold",
             ha="center", va="center")
     ax.text(0.5, 1.35, "II (shedding)", fontsize=11, weight="bold", ha="center")
-    b = Body(MU_E)
     ax.axvline(b.gamma, color="grey", lw=0.6, ls=":")
     ax.text(b.gamma, 0.02, rf" $\mu_E={MU_E}$", color="grey", fontsize=8)
     ax.set_xlim(0, 1)
@@ -501,16 +389,9 @@ def fig7a():
     ax.legend(loc="lower right")
     png = save(fig, "fig7a_zones_delta20.png")
 
-    has_a = wm > 0
-    gamma_a_max = GAMMAS[has_a][-1] if has_a.any() else None
-    gamma_a_edge = None
-    if has_a.any() and not has_a.all():
-        gamma_a_edge = bisect(lambda g: Body.from_axes_ratio(g).static_band(delta).omega_minus == 0,
-                              float(GAMMAS[has_a][-1]), float(GAMMAS[~has_a][0]))
-    order = bool(np.all((wm <= W_TH) & (W_TH <= wp) & (wp <= W_SH)))
-    s = b.static_band(delta)
+    gamma_a_edge, order, s = v["gamma_a_edge"], v["order"], v["band"]
     total = sum(counts.values())
-    ok = order and all(counts[k] > 0 for k in codes)
+    ok = found.holds
     text = f"""## Figure 7(a): zones A, B, C and region II, δ = 20°
 
 ![fig 7a]({png})
@@ -527,28 +408,22 @@ B {counts['critical']}, C {counts['post-critical']}, II {counts['shedding']} of 
 flatter bodies, γ < {f3(nan_if_none(gamma_a_edge))}; for rounder bodies at δ = 20° the lower
 boundary is already 0 and zone B reaches down to ω = 0. For μ_E = 0.4 (γ = {b.gamma:.3f}):
 ω⁻ = {s.omega_minus:.3f}, ω⁺ = {s.omega_plus:.3f} (paper's units), so that body at δ = 20° has
-no zone A (its zone A needs δ < {delta_star(b.gamma):.2f}°, see 7(b)). The paper's caption
+no zone A (its zone A needs δ < {v["delta_star_body"]:.2f}°, see 7(b)). The paper's caption
 names the body μ_E = 0.4 although the panel is drawn over γ; ours shows all of zones A, B, C
 and II, with zone A confined to the flat bodies γ ≲ {f3(nan_if_none(gamma_a_edge))}.
 
 **Verdict: {"reproduced" if ok else "differs"}** (zones A, B, C, II and the ordering of the
 curves).
 """
-    return text, ("reproduced" if ok else "differs (see section)")
+    return text, found.verdict
 
 
-# --- figure 7(b) and the friction at which zone A disappears -------------------------------
-def delta_star(gamma):
-    """Smallest δ (deg) at which ω⁻ = 0 for this γ (bisection on δ; ω⁻ falls with δ)."""
-    b = Body.from_axes_ratio(gamma)
-    if b.static_band(0.0).omega_minus == 0.0:
-        return 0.0
-    return bisect(lambda d: b.static_band(d).omega_minus == 0.0, 0.0, 89.9, iters=50)
-
-
+# --- figure 7(b) and the friction at which zone A disappears (δ*, regimes.delta_star) ------
 def fig7b():
-    deltas = [5, 10, 20, 30, 35, 40]
-    data = {d: band_arrays(d) for d in deltas}
+    b04 = Body(MU_E)
+    found = regimes.fig7b(LAND, b04)
+    v = found.values
+    deltas, data = v["deltas"], v["data"]
     fig, ax = plt.subplots(figsize=FIGSIZE)
     for d in deltas:
         wm, wp, _, _ = data[d]
@@ -567,34 +442,9 @@ def fig7b():
     ax.legend(loc="upper left", ncol=3)
     png = save(fig, "fig7b_band_vs_delta.png")
 
-    # Zone B widens with δ at every γ.
-    pairs = widen = 0
-    for d0, d1 in zip(deltas[:-1], deltas[1:]):
-        w0 = data[d0][1] - data[d0][0]
-        w1 = data[d1][1] - data[d1][0]
-        pairs += w0.size
-        widen += int(np.sum(w1 > w0))
-    # Zone A's extent per δ on the plotted grid.
-    extent = []
-    for d in deltas:
-        wm = data[d][0]
-        extent.append((d, GAMMAS[wm > 0][-1] if np.any(wm > 0) else None))
-    # Band width against γ at δ = 20° (the paper: wider as γ → 1).
-    wm20, wp20, _, _ = data[20]
-    width20 = (wp20 - wm20) * FACTOR
-    width_up = bool(np.all(np.diff(width20) > 0))
-
-    # δ*(γ): the smallest δ at which the lower boundary vanishes.
-    g_log = np.geomspace(1e-6, 0.98, 121)
-    d_log = np.array([delta_star(float(g)) for g in g_log])
-    g_lin = np.linspace(0.04, 0.999, 160)
-    d_lin = np.array([delta_star(float(g)) for g in g_lin])
-    dmax = float(d_lin.max())
-    g_at_max = float(g_lin[d_lin.argmax()])
-    monotone = bool(np.all(np.diff(d_log) < 0)) and bool(np.all(np.diff(d_lin) < 0))
-    g35 = bisect(lambda g: delta_star(g) <= 35.0, 1e-4, 0.5, iters=40)
-    probes = [(g, delta_star(g)) for g in (1e-6, 1e-4, 1e-3, 0.01, 0.02, 0.03, 0.035, 0.04,
-                                            0.1, 0.38, 0.7)]
+    pairs, widen, extent, width20, width_up = (v[k] for k in ("pairs", "widen", "extent", "width20", "width_up"))
+    g_log, d_log, dmax, g_at_max, monotone, g35, probes, d_034 = (
+        v[k] for k in ("g_log", "d_log", "dmax", "g_at_max", "monotone", "g35", "probes", "d_034"))
 
     fig, ax = plt.subplots(figsize=FIGSIZE)
     ax.semilogx(g_log, d_log, color="tab:red", label=r"$\delta^*(\gamma)$: smallest $\delta$ with $\omega^-=0$")
@@ -613,16 +463,7 @@ def fig7b():
     ext_txt = "; ".join(f"δ = {d}°: " + (f"γ ≤ {g:.3f}" if g is not None else "nowhere on the grid")
                         for d, g in extent)
     probe_rows = "\n".join(f"| {g:g} | {d:.2f}° |" for g, d in probes)
-    ok_widen = widen == pairs
-    ok_35 = dmax <= 35.0 + 0.5
-    b04 = Body(MU_E)
-    # §4.3.1: at ω = 0.34 (figure 11) no significant pre-critical motion for δ > 10°.
-    d_034 = bisect(lambda d: b04.static_band(d).omega_minus <= 0.34, 0.0, 89.9, iters=50)
-    if ok_widen and ok_35:
-        verdict = (f"reproduced for γ ≳ {g35:.3f} (max δ* over [0.04, 1) = {dmax:.1f}°); "
-                   f"flatter bodies need more friction (δ* = {probes[0][1]:.0f}° at γ = 1e-6)")
-    else:
-        verdict = "differs (see section)"
+    ok_widen, ok_35, verdict = v["ok_widen"], v["ok_35"], found.verdict
     text = f"""## Figure 7(b): bounds of zone B for several δ
 
 ![fig 7b]({png})
@@ -652,7 +493,7 @@ Flatter bodies need more friction:
 {probe_rows}
 
 So the paper's "the lower boundary of zone B vanishes for δ ≳ 35°" holds for the bodies with
-γ ≳ {g35:.3f}, which includes μ_E = 0.4 (γ = {b04.gamma:.3f}, δ* = {delta_star(b04.gamma):.2f}°), the
+γ ≳ {g35:.3f}, which includes μ_E = 0.4 (γ = {b04.gamma:.3f}, δ* = {v["delta_star_body"]:.2f}°), the
 only body §4 simulates; for flatter bodies, γ → 0, the
 friction needed keeps growing down to the flattest body the API accepts (≈ {probes[3][1]:.0f}° at
 γ = 0.01, ≈ {probes[0][1]:.0f}° at γ = 10⁻⁶). On our figure 7(b), whose grid starts at
@@ -672,23 +513,14 @@ holds over γ ∈ [0.04, 1): {yes(ok_35)}; it holds for the flattest body (γ = 
 
 # --- figure 8 ------------------------------------------------------------------------------
 def fig8():
-    b = Body(MU_E)
-    omegas = [0.0, 0.25, 0.5, 0.75, 1.0]
-    nus = np.linspace(0.0, math.pi, 361)
+    found = regimes.fig8(Body(MU_E))
+    v = found.values
+    nus, stats, ends = v["nus"], v["stats"], v["ends"]
     colors = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple"]
     fig, ax = plt.subplots(figsize=FIGSIZE)
-    stats = []
-    ends = True
-    for w, c in zip(omegas, colors):
-        um, up = b.lift_off(nus, w)
+    for w, (um, up), c in zip(regimes.FIG8_OMEGAS, v["curves"], colors):
         ax.plot(nus, up, color=c, label=rf"$\omega={w:g}$")
         ax.plot(nus, um, color=c)
-        diff = np.abs(um) - np.abs(up)
-        ends = ends and np.argmin(np.abs(up)) in (0, nus.size - 1) \
-            and np.argmin(np.abs(um)) in (0, nus.size - 1)
-        stats.append((w, float(np.nanmin(diff)), float(np.nanmax(diff)),
-                      int(np.isnan(um).sum() + np.isnan(up).sum()),
-                      float(up[0]), float(um[0]), float(up[180]), float(um[180])))
         ax.text(math.pi / 2, um[180], rf" {w:g}", color=c, fontsize=8, va="top")
     ax.axhline(0, color="k", lw=0.6)
     ax.annotate("", xy=(0.12, 3.4), xytext=(0.12, 2.6),
@@ -705,16 +537,12 @@ def fig8():
     ax.legend(loc="upper right", ncol=3)
     png = save(fig, "fig8_lift_off.png")
 
-    nan_total = sum(s[3] for s in stats)
-    pos = all(s[1] > 0 for s in stats if s[0] > 0)
-    sym0 = abs(stats[0][1]) < 1e-9 and abs(stats[0][2]) < 1e-9
-    gaps = [s[2] for s in stats]
-    grows = all(g1 > g0 for g0, g1 in zip(gaps[:-1], gaps[1:]))
+    nan_total, pos, sym0, grows = (v[k] for k in ("nan_total", "pos", "sym0", "grows"))
     rows = "\n".join(
         f"| {w:g} | {up0:.3f} | {um0:.3f} | {upm:.3f} | {umm:.3f} | {clean(dmin):.3f} | "
         f"{clean(dmax):.3f} |"
         for w, dmin, dmax, _, up0, um0, upm, umm in stats)
-    ok = pos and sym0 and grows and nan_total == 0
+    ok = found.holds
     text = f"""## Figure 8: lift-off velocities along the surface
 
 ![fig 8]({png})
@@ -736,12 +564,13 @@ At ω = 0 the two are mirror images (|u_l⁻| = |u_l⁺|): {yes(sym0)}; for ever
 
 **Verdict: {"reproduced" if ok else "differs"}.**
 """
-    return text, ("reproduced" if ok else "differs (see section)")
+    return text, found.verdict
 
 
 def main():
     t0 = time.perf_counter()
     os.makedirs(FIG_DIR, exist_ok=True)
+    landscape()
     sections = []
     verdicts = []
     table, table_ok = table_section()
