@@ -8,6 +8,22 @@ from verification.mutate import ORACLE
 # Tests whose bound is a rounding level, not a physical value: a kill there is weak.
 ROUNDING_BOUNDS = ("test_mirror_symmetry", "test_half_turn_symmetry")
 
+# mutmut's operator mutations of regolith_ref/stencils.py ([tool.mutmut] in pyproject.toml), run
+# by hand (`mutmut run`, about 5 min here) beside the curated catalogue: its summary, as measured.
+MUTMUT = """\
+## Operator mutations by mutmut (regolith_ref/stencils.py)
+
+`mutmut run` (mutmut 3.10, `[tool.mutmut]` in pyproject.toml: stencils.py against
+tests/solver/test_stencils.py, tests/test_shallow_water.py and tests/solver/test_convergence.py)
+makes 127 operator mutants of the stencils (every constant, operator, comparison and argument).
+First run: 125 killed, 1 timeout, 1 survived — MC's θ = 2 changed to 3: the hand example's
+central difference was the smallest of the three, so no test read MC's cap at twice the smaller
+one-sided difference. tests/solver/test_stencils.py::test_the_mc_limiter_caps_the_slope_at_twice_the_smaller_difference
+now pins it (one-sided differences 1 and 9 give 2); second run: 126 killed, 1 timeout, 0 survived.
+The timeout is `a * (w_r − w_l)` made `a / (w_r − w_l)`: a division by zero on every flat face,
+whose infinite diffusion stalls the runs (a kill by time-out, not by an assertion).
+"""
+
 # Why a mutant survives, argued (an equivalent mutant is listed, not counted away).
 SURVIVORS = {}
 
@@ -48,4 +64,4 @@ def write_report(path, catalogue, outcomes):
     for o in survivors:
         lines.append(f"- **{o.name}** ({'survived' if not o.caught else kind_of_kill(o.by)}): "
                      f"{SURVIVORS.get(o.name, 'not yet argued.')}")
-    Path(path).write_text("\n".join(lines) + "\n")
+    Path(path).write_text("\n".join(lines) + "\n\n" + MUTMUT)

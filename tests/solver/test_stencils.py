@@ -46,6 +46,14 @@ def test_slopes_on_a_hand_worked_example():
     assert all(stencils.slopes(q, *numerics)[2] == 0.0 for numerics in (("minmod", 1.0), ("minmod", 2.0), ("mc", 2.0)))
 
 
+def test_the_mc_limiter_caps_the_slope_at_twice_the_smaller_difference():
+    """van Leer's MC: one-sided differences 1 and 9 give min(2·1, 5, 2·9) = 2 — the cap at twice the
+    smaller difference that keeps the face q − ½Δ = 0 ≥ 0 (θ = 3 would give 3 and a negative face)."""
+    q = np.array([0.0, 1.0, 10.0, 10.0])
+    assert stencils.slopes(q, "mc", 2.0)[1] == 2.0
+    assert stencils.faces(q, "mc", 2.0)[1, 0] == 0.0  # cell 1's left face, from the right
+
+
 def test_shifts_and_the_central_flux():
     x = np.array([1.0, 2.0, 3.0])
     assert stencils.ahead(x).tolist() == [2.0, 3.0, 1.0] and stencils.behind(x).tolist() == [3.0, 1.0, 2.0]
