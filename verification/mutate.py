@@ -22,6 +22,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 from verification.mutations import CATALOGUE, apply, revert
@@ -30,8 +31,12 @@ ROOT = Path(__file__).resolve().parent.parent
 ORACLE = "tests/test_generated_oracle.py"
 FRESH = "tests/test_generated_fresh.py"
 CATALOGUE_TEST = "tests/test_mutations.py"  # checks the unmutated tree: every mutant would fail it
-# Physics first (the solver, then the package's own tests, then the derivation), the oracle last.
-ORDER = ("tests/solver", "tests/test_*.py", "tests/derivation", ORACLE)
+# Physics first, the quickest and most telling files before the rest of the solver's (a mutant's
+# cost is the time to its first failure), then the package's own tests, the derivation, and the
+# oracle last.
+ORDER = ("tests/solver/test_kt.py", "tests/solver/test_stencils.py", "tests/solver/test_stepper.py",
+         "tests/solver/test_solve.py", "tests/solver/test_yield.py", "tests/solver/test_mixture.py", "tests/solver/test_*.py",
+         "tests/test_*.py", "tests/derivation/test_*.py", ORACLE)
 IGNORED = shutil.ignore_patterns(".git", "__pycache__", ".pytest_cache", ".hypothesis", ".benchmarks", "*.png",
                                  "figures")
 
@@ -49,7 +54,8 @@ def suite_arguments(root):
     paths = []
     for pattern in ORDER:
         found = sorted(str(p.relative_to(root)) for p in root.glob(pattern))
-        paths += [p for p in found if p not in (ORACLE, FRESH, CATALOGUE_TEST) or (p == ORACLE and pattern == ORACLE)]
+        paths += [p for p in found if p not in paths
+                  and (p not in (ORACLE, FRESH, CATALOGUE_TEST) or (p == ORACLE and pattern == ORACLE))]
     return ["-x", "-q", "-p", "no:cacheprovider", "-o", "addopts=", "-rf", *paths]
 
 
@@ -78,9 +84,11 @@ def run_mutant(mutant, root, timeout):
     return Outcome(mutant.name, caught, by, time.monotonic() - start)
 
 
-def run(mutants, jobs, timeout, log=print):
-    """Outcomes of ``mutants``, ``jobs`` scratch copies at a time, in catalogue order."""
+def run(mutants, jobs, timeout, log=print, record=lambda outcome: None):
+    """Outcomes of ``mutants``, ``jobs`` scratch copies at a time, in catalogue order; ``record``
+    sees each as it comes."""
     outcomes = {}
+    lock = threading.Lock()
     with tempfile.TemporaryDirectory(prefix="regolith-mutate-") as scratch:
         copies = [Path(scratch) / f"tree{i}" for i in range(jobs)]
         for copy in copies:
@@ -91,7 +99,9 @@ def run(mutants, jobs, timeout, log=print):
             while queue:
                 mutant = queue.pop(0)
                 outcome = run_mutant(mutant, copy, timeout)
-                outcomes[mutant.name] = outcome
+                with lock:
+                    outcomes[mutant.name] = outcome
+                    record(outcome)
                 log(f"{mutant.name}: {'caught by ' + outcome.by if outcome.caught else 'SURVIVED'} "
                     f"({outcome.seconds:.0f} s)")
 
@@ -106,6 +116,7 @@ def main(argv=None):
     parser.add_argument("--jobs", type=int, default=1)
     parser.add_argument("--timeout", type=float, default=1800.0, help="seconds per mutant (default 1800)")
     parser.add_argument("--report", type=Path, default=ROOT / "reports" / "mutation.md")
+    parser.add_argument("--resume", action="store_true", help="skip the mutants whose outcome is already kept")
     args = parser.parse_args(argv)
     names = {m.name for m in CATALOGUE}
     unknown = sorted(set(args.only or ()) - names)
@@ -113,14 +124,18 @@ def main(argv=None):
         print(f"--only: unknown mutant {unknown[0]} (see verification/mutations.py)" if unknown
               else "--jobs: must be ≥ 1", file=sys.stderr)
         return 2
-    mutants = [m for m in CATALOGUE if not args.only or m.name in args.only]
-    outcomes = run(mutants, args.jobs, args.timeout)
-    # The outcomes are kept beside the report, so that a run of a few mutants (--only) updates it.
+    # The outcomes are kept beside the report, each as it comes, so that a run of a few mutants
+    # (--only) updates it and an interrupted run can be resumed.
     results = args.report.with_suffix(".json")
     known = json.loads(results.read_text()) if results.exists() else {}
-    known.update({o.name: asdict(o) for o in outcomes})
+    mutants = [m for m in CATALOGUE if (not args.only or m.name in args.only) and not (args.resume and m.name in known)]
+
+    def record(outcome):
+        known[outcome.name] = asdict(outcome)
+        results.write_text(json.dumps({m.name: known[m.name] for m in CATALOGUE if m.name in known}, indent=1) + "\n")
+
+    run(mutants, args.jobs, args.timeout, record=record)
     known = {m.name: known[m.name] for m in CATALOGUE if m.name in known}  # entries no longer catalogued go
-    results.write_text(json.dumps(known, indent=1) + "\n")
     from verification.mutation_report import write_report
     write_report(args.report, CATALOGUE, [Outcome(**known[m.name]) for m in CATALOGUE if m.name in known])
     print(f"wrote {args.report} ({len(known)} of {len(CATALOGUE)} mutants run)")
