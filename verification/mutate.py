@@ -35,8 +35,9 @@ CATALOGUE_TEST = "tests/test_mutations.py"  # checks the unmutated tree: every m
 # cost is the time to its first failure), then the package's own tests, the derivation, and the
 # oracle last.
 ORDER = ("tests/solver/test_kt.py", "tests/solver/test_stencils.py", "tests/solver/test_stepper.py",
-         "tests/solver/test_solve.py", "tests/solver/test_yield.py", "tests/solver/test_mixture.py", "tests/solver/test_*.py",
-         "tests/test_*.py", "tests/derivation/test_*.py", ORACLE)
+         "tests/solver/test_solve.py", "tests/solver/test_yield.py", "tests/solver/test_mixture.py",
+         "tests/solver/test_*.py", "tests/derivation/test_statics.py", "tests/test_admissibility.py",
+         "tests/test_equipotential.py", "tests/test_*.py", "tests/derivation/test_*.py", ORACLE)
 IGNORED = shutil.ignore_patterns(".git", "__pycache__", ".pytest_cache", ".hypothesis", ".benchmarks", "*.png",
                                  "figures")
 
@@ -56,7 +57,7 @@ def suite_arguments(root):
         found = sorted(str(p.relative_to(root)) for p in root.glob(pattern))
         paths += [p for p in found if p not in paths
                   and (p not in (ORACLE, FRESH, CATALOGUE_TEST) or (p == ORACLE and pattern == ORACLE))]
-    return ["-x", "-q", "-p", "no:cacheprovider", "-o", "addopts=", "-rf", *paths]
+    return ["-x", "-q", "-p", "no:cacheprovider", "-o", "addopts=", "-rfE", *paths]
 
 
 def first_failure(output):
