@@ -105,6 +105,16 @@ def test_the_mound_crest_converges_with_n():
     assert abs(crests[1] - crests[0]) < 0.02 * crests[1], crests
 
 
+def test_a_heap_ten_percent_beyond_the_coulomb_limit_is_not_admissible():
+    """(3.6) on the state: flanks 1.1 × the Coulomb limit slope read face ratios ≈ 1.1 > 1 and
+    are not admissible, though the profile ratio is within its O(Δν) allowance at N = 128
+    (1 + 6Δν = 1.29); 0.9 × the limit is admissible."""
+    scene = scene_at_omega_th(128)
+    steep, gentle = (admissibility(scene, state(scene, limit_heap(scene, s)), np.zeros(128), 1e-12) for s in (1.1, 0.9))
+    assert 1.05 < steep.max_face_ratio < 1.15 and steep.max_profile_ratio < 1.29 and not steep.admissible
+    assert gentle.max_face_ratio < 1.0 and gentle.admissible
+
+
 def test_a_uniform_layer_at_omega_th_is_admissible():
     """b₂ ≡ 0 and the layer is flat in H: only the O(ε) pressure of a varying h = H/√g drives it."""
     scene = scene_at_omega_th(256)

@@ -82,6 +82,9 @@ def run_mutant(mutant, root, timeout):
         caught, by = True, "timeout"
     finally:
         revert(mutant, root, text)
+        # Hypothesis keeps failing examples in its database and replays them first: without this the
+        # test that catches a mutant would depend on which mutants ran before it in this copy.
+        shutil.rmtree(Path(root) / ".hypothesis", ignore_errors=True)
     return Outcome(mutant.name, caught, by, time.monotonic() - start)
 
 
