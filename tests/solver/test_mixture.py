@@ -312,3 +312,23 @@ def test_the_big_grains_carry_the_rest_of_the_flux_at_their_speed_factor(phi, et
 
     small = balance.small_flux(phi, 1.0, eta)
     assert math.isclose((1.0 - small) / (1.0 - phi), balance.big_speed_factor(phi, eta), rel_tol=1e-12)
+
+
+def test_the_local_speed_bounds_the_big_grains_speed():
+    """§5, (5.5): where both species are present the big grains move at |v|(1 + (1 − η)Φ̄); the KT
+    local speed must bound it (each species' positivity, KT 2000 §3). A layer H = 1 sliding at ū₂ =
+    0.3 with Φ̄ = ½, η = 0 (big grains at 1.5 × the bulk speed, faster than the bulk's own bound):
+    its local speed is at least 1.5 max|ū₂|/√g at the faces, which the same layer without a
+    mixture does not reach."""
+    base = dict(body={"mu_e": 0.4}, rotation={"omega": 0.34}, regolith={"delta_deg": 10.0},
+                initial={"kind": "uniform", "H": 1.0}, numerics={"cells": 64, "t_end": 1.0})
+    h, u = np.ones(64), np.full(64, 0.3)
+
+    def speed(scene):
+        control = runner([scene], states=[(h, u)])
+        return float(control.stepper.tendencies(control.state).speed[0, 0]), control.stepper.grid
+
+    mixed, grid = speed(Scene.from_dict({**base, "mixture": {"small_fraction": 0.5, "eta": 0.0}}))
+    mono, _ = speed(Scene.from_dict(base))
+    big_grains = 1.5 * float(np.max(np.abs(u) / grid.sqrt_g_face[0]))
+    assert mixed >= big_grains > mono
