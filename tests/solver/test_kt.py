@@ -134,3 +134,19 @@ def test_colliding_streams_are_compressed_and_spreading_ones_stretched():
     they part, k_act."""
     assert _colliding_speed(1.0) == _colliding_speed(1.0, "k_passive") > _colliding_speed(1.0, "k_active")
     assert _colliding_speed(-1.0) == _colliding_speed(-1.0, "k_active") < _colliding_speed(-1.0, "k_passive")
+
+
+def test_friction_is_zero_where_the_layer_has_lost_contact():
+    """(2.7): basal friction is tan δ times the normal pressure, and where ψ ≥ 0 there is none: at
+    ω = 1.01 ω_sh (μ_E = 0.4, δ = 10°) the friction bound of the cells that lift off is exactly 0,
+    of the others q₁|ψ| tan δ."""
+    from regolith_ref import Body, Scene
+    from regolith_ref.solver import runner
+
+    body = Body(0.4)
+    control = runner([Scene(mu_e=0.4, omega=1.01 * body.omega_sh, delta_deg=10.0, cells=128, t_end=1.0)])
+    tend = control.stepper.tendencies(control.state)
+    lifting = tend.psi >= 0.0
+    assert lifting.sum() == 8 and np.all(tend.friction[lifting] == 0.0)
+    expected = math.tan(math.radians(10.0)) * control.state.q1 * np.abs(tend.psi)
+    assert np.allclose(tend.friction[~lifting], expected[~lifting], rtol=1e-14, atol=0.0)
