@@ -26,6 +26,7 @@ from regolith_ref._generated.kernels_numba import face_state_switched as face_st
 from regolith_ref._generated.kernels_numba import flux_pressure_m_switched as flux_pressure_m
 from regolith_ref._generated.kernels_numba import momentum_tendency_switched as momentum_tendency
 from regolith_ref.balanced import EXCESS_MAX
+from regolith_ref.kt import STRETCHING_TOL
 
 JIT = dict(cache=True, error_model="numpy")
 LIMITERS = {"minmod": 0, "mc": 1, "none": 2}
@@ -78,21 +79,24 @@ def _earth_pressure(k_active, k_passive, du):
 
 
 @numba.njit(**JIT)
-def _stretching(u, m, cell, face):
-    """``kt.stretching``: Δν ∂ū₂/∂ν of the moving layer at every cell and face."""
+def _stretching(u, m, cell, face, dnu):
+    """``kt.stretching``: Δν ∂ū₂/∂ν of the moving layer at every cell and face; a difference below
+    ``STRETCHING_TOL`` Δν max|ū₂| counts as 0 (drift, not flow)."""
     n = u.shape[0]
-    for j in range(n):  # cell: the one-sided differences with moving neighbours
+    u_max = 0.0
+    for j in range(n):
+        u_max = max(u_max, abs(u[j]))
+    drift = STRETCHING_TOL * dnu * u_max
+    for j in range(n):  # the thresholded forward differences between moving cells, kept in face
         jr = _right(j, n)
-        fore = u[jr] - u[j] if m[j] != 0.0 and m[jr] != 0.0 else 0.0
-        cell[j] = fore
-    last = cell[n - 1]
-    for j in range(n - 1, 0, -1):
-        cell[j] = cell[j] + cell[j - 1]
-    cell[0] = cell[0] + last
+        fore = u[jr] - u[j]
+        face[j] = (0.0 if abs(fore) <= drift else fore) if m[j] != 0.0 and m[jr] != 0.0 else 0.0
+    for j in range(n):  # cell: the one-sided differences with moving neighbours
+        cell[j] = face[j] + face[j - 1 if j > 0 else n - 1]
     for j in range(n):
         jr = _right(j, n)
         if m[j] != 0.0 and m[jr] != 0.0:
-            face[j] = u[jr] - u[j]
+            pass  # face[j] holds the difference itself
         elif m[j] != 0.0:
             face[j] = cell[j]
         else:
@@ -155,7 +159,7 @@ def tendencies(variant, rows, q1, m, q3, source, grid, numerics, out, out_speed)
         for j in range(n):
             u[j], v[j] = cell_velocity(q1b[j], mb[j], cell[0, b, j], tol)
         if k_varies:
-            _stretching(u, mb, du_cell, du_face)
+            _stretching(u, mb, du_cell, du_face, dnu)
         for j in range(n):
             k_cell[j] = _earth_pressure(k_active, k_passive, du_cell[j]) if k_varies else k_active
             psi[j], S[j], friction[j] = cell_terms(variant, q1b[j], mb[j], v[j], cell[1, b, j], cell[2, b, j], cell[3, b, j],

@@ -167,3 +167,21 @@ def test_a_sweep_of_a_missing_backend_exits_2_before_running(tmp_path, capsys, m
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and 'pip install ".[fast]"' in err
     assert not (tmp_path / "out").exists()
+
+
+def test_the_frictionless_dam_break_with_phi_above_delta_is_the_numpy_result_bit_for_bit():
+    """k from the flow with its drift tolerance (kt.stretching, STRETCHING_TOL): the case that needs
+    it (tests/solver/test_kt.py), where the layer's interior drifts and the front stretches."""
+    from regolith_ref._generated import geometry
+    from regolith_ref.grid import cell_centres
+
+    cells, mu_e = 256, 10.0
+    nu = cell_centres(cells)
+    H = np.where(np.abs(nu - math.pi / 2) < 0.6, 1.0, 0.0)
+    scene = Scene.from_dict({"body": {"mu_e": mu_e}, "rotation": {"omega": 0.0},
+                             "regolith": {"delta_deg": 0.0, "phi_deg": 30.0, "epsilon": 0.05},
+                             "physics": {"coriolis": False, "curvature": False},
+                             "initial": {"kind": "uniform", "H": 1.0},
+                             "numerics": {"cells": cells, "t_end": 0.5}, "output": {"times": [0.25]}})
+    result = _assert_same(scene, initial_state=(H / geometry.sqrt_g(nu, mu_e), np.zeros(cells)))
+    assert result.summary["moving_fraction"] > 0.5
