@@ -53,3 +53,18 @@ def test_a_derivation_mutant_changes_every_generated_copy(tmp_path):
     (tmp_path / "k.py").write_text("def a():\n    p = c * q\n\ndef a_no_x():\n    p = c * q\n")
     text = apply(Mutant("both", "k.py", "p = c * q", "p = -c * q", "-", "derivation"), tmp_path)
     assert (tmp_path / "k.py").read_text() == text.replace("p = c * q", "p = -c * q") and text.count("p = c * q") == 2
+
+
+def test_no_mutant_is_judged_when_the_unmutated_suite_fails(tmp_path, monkeypatch):
+    """A suite that fails unmutated would 'catch' every mutant (an import broken by a rename did
+    exactly that once): the runner refuses, and runs no mutant."""
+    from verification import mutate
+
+    (tmp_path / "a.py").write_text("x = 1\n")
+    monkeypatch.setattr(mutate, "ROOT", tmp_path)
+    ran = []
+    monkeypatch.setattr(mutate, "run_suite", lambda root, timeout: (True, "tests/test_x.py::test_import", 0.0))
+    monkeypatch.setattr(mutate, "run_mutant", lambda *a: ran.append(a))
+    with pytest.raises(mutate.BaselineFailed, match=r"unmutated suite fails \(tests/test_x.py::test_import\)"):
+        mutate.run([Mutant("m", "a.py", "x = 1", "x = 2", "-", "numerics")], 1, 10.0, log=lambda line: None)
+    assert ran == []

@@ -2,7 +2,8 @@
 
     python -m verification.mutate [--only NAME ...] [--jobs N] [--timeout S] [--report PATH]
 
-Each job copies the tree once to a scratch folder; each mutant is applied there, the suite run
+Each job copies the tree once to a scratch folder; the suite must pass there unmutated (the
+baseline: else every mutant would read as caught), then each mutant is applied, the suite run
 with ``pytest -x -q`` (the first failure stops it: caught), and the file put back. The
 generated-code freshness test is deselected (it catches every edit to a generated file by
 construction), and so is the catalogue's own test (it checks the unmutated tree); the
@@ -37,7 +38,8 @@ CATALOGUE_TEST = "tests/test_mutations.py"  # checks the unmutated tree: every m
 ORDER = ("tests/solver/test_kt.py", "tests/solver/test_stencils.py", "tests/solver/test_stepper.py",
          "tests/solver/test_solve.py", "tests/solver/test_yield.py", "tests/solver/test_mixture.py",
          "tests/solver/test_*.py", "tests/derivation/test_statics.py", "tests/test_admissibility.py",
-         "tests/test_equipotential.py", "tests/test_*.py", "tests/derivation/test_*.py", ORACLE)
+         "tests/test_equipotential.py", "tests/test_*.py", "tests/backends/test_*.py", "tests/verification/test_*.py",
+         "tests/dem/test_*.py", "tests/derivation/test_*.py", ORACLE)
 IGNORED = shutil.ignore_patterns(".git", "__pycache__", ".pytest_cache", ".hypothesis", ".benchmarks", "*.png",
                                  "figures")
 
@@ -68,6 +70,15 @@ def first_failure(output):
 
 def run_mutant(mutant, root, timeout):
     text = apply(mutant, root)
+    try:
+        caught, by, seconds = run_suite(root, timeout)
+    finally:
+        revert(mutant, root, text)
+    return Outcome(mutant.name, caught, by, seconds)
+
+
+def run_suite(root, timeout):
+    """The suite on the tree at ``root``: (failed, the first failing test or why, seconds)."""
     start = time.monotonic()
     try:
         done = subprocess.run([sys.executable, "-m", "pytest", *suite_arguments(root)], cwd=root, capture_output=True,
@@ -81,11 +92,14 @@ def run_mutant(mutant, root, timeout):
     except subprocess.TimeoutExpired:
         caught, by = True, "timeout"
     finally:
-        revert(mutant, root, text)
         # Hypothesis keeps failing examples in its database and replays them first: without this the
         # test that catches a mutant would depend on which mutants ran before it in this copy.
         shutil.rmtree(Path(root) / ".hypothesis", ignore_errors=True)
-    return Outcome(mutant.name, caught, by, time.monotonic() - start)
+    return caught, by, time.monotonic() - start
+
+
+class BaselineFailed(RuntimeError):
+    """The unmutated suite fails: every mutant would read as caught, so none is judged."""
 
 
 def run(mutants, jobs, timeout, log=print, record=lambda outcome: None):
@@ -97,6 +111,11 @@ def run(mutants, jobs, timeout, log=print, record=lambda outcome: None):
         copies = [Path(scratch) / f"tree{i}" for i in range(jobs)]
         for copy in copies:
             shutil.copytree(ROOT, copy, ignore=IGNORED)
+        # A mutant is caught when the suite fails; that means something only if it passes unmutated.
+        failed, by, seconds = run_suite(copies[0], timeout)
+        if failed:
+            raise BaselineFailed(f"the unmutated suite fails ({by}); fix it before judging any mutant")
+        log(f"baseline: the unmutated suite passes ({seconds:.0f} s)")
         queue = list(mutants)
 
         def worker(copy):
@@ -138,7 +157,11 @@ def main(argv=None):
         known[outcome.name] = asdict(outcome)
         results.write_text(json.dumps({m.name: known[m.name] for m in CATALOGUE if m.name in known}, indent=1) + "\n")
 
-    run(mutants, args.jobs, args.timeout, record=record)
+    try:
+        run(mutants, args.jobs, args.timeout, record=record)
+    except BaselineFailed as error:
+        print(f"verification.mutate: {error}", file=sys.stderr)
+        return 1
     known = {m.name: known[m.name] for m in CATALOGUE if m.name in known}  # entries no longer catalogued go
     from verification.mutation_report import write_report
     write_report(args.report, CATALOGUE, [Outcome(**known[m.name]) for m in CATALOGUE if m.name in known])

@@ -61,14 +61,14 @@ def _film_moves(fraction):
     everywhere else (μ_E = 0.4, ω = 0.34, δ = 2°: b₂ beats friction there), to t = 0.5: does the
     film away from the dam's fronts (ν ∈ (π + 0.5, 2π − 0.5)) move or change at all?"""
     from regolith_ref import solve
-    from regolith_ref._generated import balance, geometry
+    from regolith_ref._generated import conservation, geometry
 
     scene = Scene(mu_e=0.4, omega=0.34, delta_deg=2.0, cells=128, t_end=0.5)
     nu = cell_centres(128)
     g = geometry.metric_g(nu, 0.4)
     dam = np.where(np.abs(nu - math.pi / 2) < 0.6, 1.0, 0.0)
-    mean = np.mean(balance.mass_from_depth(dam, g))  # the film adds ~1e-6 of it: its own share is negligible
-    h = np.where(dam > 0.0, dam, balance.depth_from_mass(fraction * 1e-6 * mean, g))
+    mean = np.mean(conservation.mass_from_depth(dam, g))  # the film adds ~1e-6 of it: its own share is negligible
+    h = np.where(dam > 0.0, dam, conservation.depth_from_mass(fraction * 1e-6 * mean, g))
     r = solve(scene, initial_state=(h, np.zeros(128)))
     far = (nu > math.pi + 0.5) & (nu < 2 * math.pi - 0.5)
     return bool(np.any(r.u[-1][far] != 0.0) or np.any(r.q1[-1][far] != r.q1[0][far]))
