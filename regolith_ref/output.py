@@ -22,7 +22,7 @@ import shutil
 import socket
 import tempfile
 
-from regolith_ref.result import PLOTTABLE_KEYS, UMASK, _atomic_write
+from regolith_ref.result import PLOTTABLE_KEYS, UMASK, atomic_write
 
 MARKER = ".regolith-output"
 FORMAT = 1
@@ -128,7 +128,7 @@ def marker(command, argv):
 
 def write_marker(folder, command, argv):
     doc = json.dumps(marker(command, argv), indent=1) + "\n"
-    _atomic_write(pathlib.Path(folder) / MARKER, lambda tmp: pathlib.Path(tmp).write_text(doc))
+    atomic_write(pathlib.Path(folder) / MARKER, lambda tmp: pathlib.Path(tmp).write_text(doc))
 
 
 def in_place(folder, command, argv):

@@ -9,10 +9,9 @@ writes one file, through a hidden temporary file beside it renamed into place.
 
 import os
 import pathlib
-import tempfile
 
 from regolith_ref import output
-from regolith_ref.result import UMASK
+from regolith_ref.result import atomic_write
 from regolith_ref.result_files import ResultFileError, open_result
 from regolith_ref.scene import SceneError
 
@@ -74,7 +73,7 @@ def animate(directory, out, force=False):
         raise PictureError(f"DIR {str(directory)!r} holds {result.t.size} snapshots; a film needs at least "
                            f"{film.MIN_SNAPSHOTS}: add output.times to the scene and run it again")
     movie = film.Film(result)
-    _write_file(out, lambda tmp: film.write_gif(movie, tmp) if suffix == ".gif" else
+    atomic_write(out, lambda tmp: film.write_gif(movie, tmp) if suffix == ".gif" else
                 film.write_mp4(movie, tmp, executable))
     return out
 
@@ -91,17 +90,3 @@ def _check_file(out, force):
         raise PictureError(f"--out {str(out)!r}: the folder {str(parent)!r} does not exist")
     if not os.access(parent, os.W_OK | os.X_OK):
         raise PictureError(f"--out {str(out)!r}: the folder {str(parent)!r} is not writable")
-
-
-def _write_file(path, write):
-    """``write(tmp)`` into a hidden temporary file beside ``path`` (keeping its suffix, which
-    ffmpeg reads), renamed onto ``path`` only when complete."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}")
-    os.fchmod(fd, 0o666 & ~UMASK)
-    os.close(fd)
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        pathlib.Path(tmp).unlink(missing_ok=True)
-        raise

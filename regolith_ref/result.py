@@ -137,9 +137,12 @@ def _umask():
 UMASK = _umask()
 
 
-def _atomic_write(path, write):
+def atomic_write(path, write):
+    """``write(tmp)`` into a hidden temporary file beside ``path``, renamed onto it only when
+    complete (removed if ``write`` fails). The temporary name ends in ``path``'s suffix, which
+    some writers (ffmpeg) read to choose the format."""
     path = pathlib.Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}")
     os.fchmod(fd, 0o666 & ~UMASK)
     os.close(fd)
     try:
@@ -172,8 +175,8 @@ def save(result, directory):
         pathlib.Path(tmp).write_text(json.dumps(result.summary, indent=2, allow_nan=False) + "\n")
 
     if form in ("npz", "both"):
-        _atomic_write(directory / "result.npz", npz)
+        atomic_write(directory / "result.npz", npz)
     if form in ("netcdf", "both"):
-        _atomic_write(directory / "result.nc", netcdf)
-    _atomic_write(directory / "summary.json", summary)
+        atomic_write(directory / "result.nc", netcdf)
+    atomic_write(directory / "summary.json", summary)
 

@@ -52,7 +52,7 @@ import pathlib
 import signal
 
 from regolith_ref import backends, output
-from regolith_ref.result import PLOTTABLE_KEYS, SUMMARY_KEYS, _atomic_write
+from regolith_ref.result import PLOTTABLE_KEYS, SUMMARY_KEYS, atomic_write
 from regolith_ref.scene import Scene, SceneError, read_toml
 from regolith_ref.solver import solve
 
@@ -307,7 +307,7 @@ def _failure(error):
 
 
 def _write_json(path, doc):
-    _atomic_write(path, lambda tmp: pathlib.Path(tmp).write_text(json.dumps(doc, indent=1, allow_nan=False) + "\n"))
+    atomic_write(path, lambda tmp: pathlib.Path(tmp).write_text(json.dumps(doc, indent=1, allow_nan=False) + "\n"))
 
 
 def _row(point, record):
@@ -334,16 +334,16 @@ def _write_tables(sweep, out, rows):
     writer = csv.writer(text, lineterminator="\n")
     writer.writerow(columns)
     writer.writerows([_cell(row.get(c)) for c in columns] for row in rows)
-    _atomic_write(out / "sweep.csv", lambda tmp: pathlib.Path(tmp).write_text(text.getvalue()))
+    atomic_write(out / "sweep.csv", lambda tmp: pathlib.Path(tmp).write_text(text.getvalue()))
     _write_json(out / "sweep.json", {"columns": columns, "rows": [{c: row.get(c) for c in columns} for row in rows]})
     from regolith_ref.sweep_dataset import write_sweep_dataset
 
-    _atomic_write(out / "sweep.nc", lambda tmp: write_sweep_dataset(sweep, rows, columns, tmp))
+    atomic_write(out / "sweep.nc", lambda tmp: write_sweep_dataset(sweep, rows, columns, tmp))
     if sweep.plot:
         from regolith_ref.sweep_plot import sweep_figure
 
         for key in sweep.plot:
-            _atomic_write(out / f"{key}.png", lambda tmp, key=key: sweep_figure(sweep, rows, key, tmp))
+            atomic_write(out / f"{key}.png", lambda tmp, key=key: sweep_figure(sweep, rows, key, tmp))
 
 
 def executor(workers=None, scheduler=None):

@@ -5,7 +5,7 @@ import pathlib
 
 import numpy as np
 
-from regolith_ref.result import _atomic_write
+from regolith_ref.result import atomic_write
 
 
 def save(result, directory):
@@ -18,5 +18,5 @@ def save(result, directory):
     def summary(tmp):
         pathlib.Path(tmp).write_text(json.dumps(result.summary, indent=2, allow_nan=False) + "\n")
 
-    _atomic_write(directory / "result.npz", npz)
-    _atomic_write(directory / "summary.json", summary)
+    atomic_write(directory / "result.npz", npz)
+    atomic_write(directory / "summary.json", summary)

@@ -10,7 +10,7 @@ import pathlib
 
 import numpy as np
 
-from regolith_ref.result import _atomic_write
+from regolith_ref.result import atomic_write
 from verification.conformance import judge
 from verification.conformance.cases import CASES
 from verification.conformance.ports import ConformError, PortFailed
@@ -133,4 +133,4 @@ def report(rows, port):
 def write_report(path, rows, port):
     """``report`` as JSON at ``path``, atomically."""
     text = json.dumps(report(rows, port), indent=1, allow_nan=False) + "\n"
-    _atomic_write(path, lambda tmp: pathlib.Path(tmp).write_text(text))
+    atomic_write(path, lambda tmp: pathlib.Path(tmp).write_text(text))
