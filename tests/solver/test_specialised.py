@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from regolith_ref import Scene, solve
+from regolith_ref import Scene
 from regolith_ref._generated import kernels
 from regolith_ref.grid import build_grid
 from regolith_ref.solver import runner

@@ -10,7 +10,6 @@ Before the yield was decided face by face this dam never broke: its edge cell sa
 import math
 
 import numpy as np
-import pytest
 
 from regolith_ref import Body, Scene, solve
 from regolith_ref._generated import geometry, statics

@@ -20,7 +20,6 @@ from regolith_ref.grid import cell_centres
 from regolith_ref.result import FORMAT_VERSION
 from verification.conformance.cases import initial_state, source, source_parameters
 
-from regolith_ref.scene import BACKENDS  # the in-process backends: the reference scheme, each of them
 # The arrays and summary keys the suite reads from a port's result (docs/conformance.md).
 ARRAYS = ("t", "H", "shed_mass")
 MIXTURE_ARRAYS = ("phi",)
@@ -49,7 +48,7 @@ class Outcome:
 
 
 def backend(name):
-    """The in-process runner of the backend ``name`` (one of BACKENDS): the case's scene with
+    """The in-process runner of the backend ``name`` (regolith_ref.backends): the case's scene with
     ``numerics.backend = name``."""
     from regolith_ref import solve
     from regolith_ref.backends import require
