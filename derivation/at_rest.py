@@ -126,6 +126,11 @@ psi_rest = sp.sqrt(G) * b1f
 lhs_36 = sp.sqrt(G) * b2f * hs + eps / (2 * G) * (k * (G * psi_rest * hs**2).diff(nu)
                                                  - CURV * PRES * B * (k + 1) * psi_rest * hs**2)  # (3.6), left side
 assert sp.simplify(lhs_36.subs({CURV: 1, PRES: 1}) + static_k) == 0, "(3.6) is (2.39) at rest"
+psi_36 = sp.Function("psi")(nu)
+printed_36_lhs = sp.sqrt(G) * b2f * hs + eps / (2 * G) * (sp.Derivative(G * psi_36 * hs**2, nu) * k
+                                                        - B * (k + 1) * psi_36 * hs**2)  # (3.6), k^± = k
+printed_36 = sp.Abs(printed_36_lhs) < sp.Abs(psi_36 * hs) * tan_delta  # (3.6)
+assert sp.expand((printed_36_lhs.subs(psi_36, psi_rest).doit() - lhs_36.subs({CURV: 1, PRES: 1}))) == 0, "(3.6)"
 drive_form = b2f / b1f + eps * k * (hs.diff(nu) + c_k * hs)
 assert sp.simplify(lhs_36.subs({CURV: 1, PRES: 1}) / (psi_rest * hs) - drive_form) == 0
 assert sp.simplify(sp.powsimp(sp.expand(drive_form - (b2f / b1f + eps * k * W_k * (hs / W_k).diff(nu))))) == 0
@@ -172,4 +177,19 @@ EXPORTS = [
      "(R, Q) with h_eq = h₀R + Q, h₀ the depth at ν = 0: R = W/W(0), Q = P(1 − R) without cancellation, (4.4)."),
     ("equipotential_constant", C_of_h, (Hh, W_eq, P_eq),
      "The C of the equipotential through depth h at a point with parts (W, P), (4.4) solved for C."),
+]
+# The paper's equation and printed form beside each export (reports/derivation.md, derivation.document).
+_closed_form = "(4.4), solved in closed form here: the paper solves it numerically and prints no solution"
+PAPER = [
+    ("equipotential_depth", _closed_form, sp.Eq(hs.diff(nu), slope_printed)),
+    ("equipotential_homogeneous", "(4.4), a part of its closed-form solution (not printed)", None),
+    ("equipotential_particular", "(4.4), a part of its closed-form solution (not printed)", None),
+    ("equipotential_depth_parts", "(4.4), its closed-form solution from its parts (not printed)", None),
+    ("static_homogeneous", "— ((2.39) at rest with k ≠ 1: the paper prints no static deposit)", None),
+    ("static_forcing", "— ((2.39) at rest with k ≠ 1: the paper prints no static deposit)", None),
+    ("static_depth_parts", "— ((2.39) at rest with k ≠ 1: the paper prints no static deposit)", None),
+    ("yield_drive", "(3.6), its left side per unit of the bound's |ψ|h", printed_36),
+    ("coulomb_limit_forcing", "— ((3.6) at equality: the paper prints no deposit at the Coulomb limit)", None),
+    ("equipotential_axis_parts", "(4.4), its closed-form solution without cancellation (not printed)", None),
+    ("equipotential_constant", "(4.4), the constant of its closed-form solution (not printed)", None),
 ]

@@ -57,6 +57,12 @@ R230 = (G * hf).diff(t_) + (sp.sqrt(G) * hf * uf).diff(nu)
 # %%
 GG, ALPHA, B1, Uu = sp.symbols("g alpha b1 u", real=True)
 psi_primitive = ALPHA * Uu**2 / GG + sp.sqrt(GG) * (B1 + 2 * omega * Uu)  # (2.33b)
+# (2.31) integrated from the free surface (P₁₁(h) = 0, (2.27b) at leading order), g, α, b₁ held
+# fixed across the thin layer as §2.5 does: P₁₁(μ) = −ψ(h − μ), (2.33a), with this ψ.
+_level = sp.Symbol("level", real=True)
+rhs_231 = ALPHA * Uu**2 / GG + sp.sqrt(GG) * (B1 + 2 * omega * Uu)  # (2.31), right side, at ū₂
+P11_normal = -sp.integrate(rhs_231, (_level, depth, hf))
+assert sp.expand(P11_normal + psi_primitive * (hf - depth)) == 0, "(2.31) gives (2.33a) with ψ of (2.33b)"
 
 # %% [markdown]
 # ## What this chapter exports
@@ -65,4 +71,8 @@ psi_primitive = ALPHA * Uu**2 / GG + sp.sqrt(GG) * (B1 + 2 * omega * Uu)  # (2.3
 EXPORTS = [
     ("basal_pressure", psi_primitive, (Uu, GG, ALPHA, B1, omega),
      "Basal normal pressure factor ψ = αū²/g + √g(b₁ + 2ωū), (2.33b), from cell geometry."),
+]
+# The paper's equation and printed form beside each export (reports/derivation.md, derivation.document).
+PAPER = [
+    ("basal_pressure", "(2.33b), from the normal balance (2.31)", psi_primitive),
 ]

@@ -129,3 +129,47 @@ EXPORTS = [
     ("depth_from_mass", Q1 / GG, (Q1, GG), "h = q₁/g, (4.1a)."),
     ("vertical_extent", Q1 / SQRTG, (Q1, SQRTG), "H = √g h = q₁/√g, (2.20)."),
 ]
+
+# %% [markdown]
+# ## The paper's printed forms
+# (4.1)–(4.3) as printed, in this chapter's symbols (a relation where the paper prints one, e.g.
+# q₁ = gh), each asserted equal to the export it stands beside.
+
+# %%
+H_sym = sp.Symbol("H", real=True)
+q1_printed = sp.Eq(Q1, GG * Hh)  # (4.1a)
+q2_printed = sp.Eq(Q2, GG * Hh * (eps * GG * omega * Hh + sp.sqrt(GG) * Uu))  # (4.1b)
+H_printed = sp.Eq(H_sym, sp.sqrt(GG) * Hh)  # (2.20), to leading order
+flux_mass_printed = (Q2 - eps * omega * Q1**2) / GG  # (4.2)
+flux_momentum_printed = (Q2**2 / Q1 - eps * omega * Q2 * Q1 - eps * k * PSI * Q1**2 / 2) / GG  # (4.3)
+friction_printed = sp.sign(Q2 - eps * omega * Q1**2) * Q1 * PSI * tan_delta  # (4.3)
+gravity_printed = sp.sqrt(GG) * B2 * Q1  # (4.3)
+curvature_printed = BB / GG**2 * (Q2**2 - eps**2 * omega**2 * Q1**4) / Q1  # (4.3)
+pressure_printed = -BB / GG**2 * eps * (k + 1) * PSI * Q1**2 / 2  # (4.3)
+on_q = {Hh: Q1 / GG, Uu: u_of_q}
+assert sp.simplify(q2_printed.rhs.subs(on_q) - Q2) == 0, "velocity_from_state inverts (4.1b)"
+assert sp.expand(F1s - flux_mass_printed) == 0 and sp.expand(F2s - flux_momentum_printed) == 0
+assert Sf.subs(sigma, sp.sign(Q2 - eps * omega * Q1**2)) == friction_printed, "σ = sgn(q₂ − εωq₁²)"
+assert sp.expand(Sc - curvature_printed) == 0 and sp.expand(Sp - pressure_printed) == 0
+assert sp.expand(SQRTG * B2 * Q1 - gravity_printed.subs(GG, SQRTG**2)) == 0
+assert q1_printed.rhs == GG * Hh and sp.solve(q1_printed, Hh) == [Q1 / GG], "mass_from_depth, depth_from_mass"
+assert H_printed.rhs.subs({GG: SQRTG**2, Hh: Q1 / SQRTG**2}) == Q1 / SQRTG, "vertical_extent"
+assert q1_printed.rhs.subs({GG: SQRTG**2, Hh: H_sym / SQRTG}) == SQRTG * H_sym, "mass_from_vertical_extent"
+
+# The paper's equation and printed form beside each export (reports/derivation.md, derivation.document).
+PAPER = [
+    ("velocity_from_state", "(4.1b), solved for ū₂", q2_printed),
+    ("flux_mass", "(4.2)", flux_mass_printed),
+    ("flux_momentum", "(4.3)", flux_momentum_printed),
+    ("source_friction", "(4.3)", friction_printed),
+    ("source_gravity", "(4.3)", gravity_printed),
+    ("source_curvature", "(4.3)", curvature_printed),
+    ("source_pressure", "(4.3)", pressure_printed),
+    ("wave_speeds", "— (§4 says the system is strictly hyperbolic for ψ < 0 but prints no eigenvalues)", None),
+    ("wave_speed_bound", "— (the solver's Kurganov–Tadmor local speed, not in the paper)", None),
+    ("hyperbolicity_discriminant", "— (§4 states the ψ < 0 condition without a formula; see errata)", None),
+    ("mass_from_vertical_extent", "(4.1a) with (2.20), H = √g h", q1_printed),
+    ("mass_from_depth", "(4.1a)", q1_printed),
+    ("depth_from_mass", "(4.1a), solved for h", q1_printed),
+    ("vertical_extent", "(2.20) with (4.1a), h = q₁/g", H_printed),
+]

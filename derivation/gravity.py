@@ -229,8 +229,26 @@ EXPORTS = [
     ("gravity_b1", b1_solver, (nu, mu_e, omega, A1, A2), "Normal effective gravity b₁, (3.2)."),
     ("gravity_b2", b2_solver, (nu, mu_e, omega, omega_th_sq), "Tangential effective gravity b₂, (3.7)."),
 ]
+# The paper's printed (2.9a,b) and (3.8) (as ω_th², with A₁, A₂ of (2.5b,c) read as errata.md says).
+eccentricity_printed = sp.sech(mu_e)  # (2.9a)
+gamma_printed = sp.tanh(mu_e)  # (2.9b)
+omega_th_sq_printed = A1 * sp.cosh(mu_e) ** 2 - A2 * sp.sinh(mu_e) ** 2  # (3.8), squared
+assert sp.simplify(eccentricity - eccentricity_printed.rewrite(sp.cosh)) == 0 and gamma == gamma_printed
+assert sp.simplify(omega_th_sq_def - omega_th_sq_printed) == 0, "(3.8)"
+for mu_value in ("0.05", "0.4", "1.3", "3"):
+    _th = mp_eval(omega_th_sq_printed.subs({A1: A1_printed, A2: A2_printed}), mu_value)
+    assert all(_close(mp_eval(form, mu_value), _th) for form in (omega_th_sq_near_circle, omega_th_sq_near_flat))
+
 # The paper's equation and printed form beside each export (reports/derivation.md, derivation.document).
+_difference = "(2.5b,c), A₂ − A₁ without their cancellation (the paper prints no difference)"
 PAPER = [
+    ("equal_area_rate_factor", "— (the normalisation of figures 4b, 5b, 7: no equation)", None),
+    ("eccentricity", "(2.9a)", eccentricity_printed),
+    ("axes_ratio", "(2.9b)", gamma_printed),
+    ("shape_A2_minus_A1_near_circle", _difference, None),
+    ("shape_A2_minus_A1_near_flat", _difference, None),
+    ("omega_th_sq_near_circle", "(3.8), squared, with (2.5b,c)", omega_th_sq_printed),
+    ("omega_th_sq_near_flat", "(3.8), squared, with (2.5b,c)", omega_th_sq_printed),
     ("shape_A1", "(2.5b)", A1_printed),
     ("shape_A2", "(2.5c)", A2_printed),
     ("gravity_b1", "(3.2)", b1_printed),

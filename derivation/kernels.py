@@ -13,8 +13,9 @@ import sympy as sp
 
 from derivation.at_rest import CURV, PRES
 from derivation.closure import ALPHA, B1, GG, Uu, eps, k, psi_primitive, sigma, tan_delta
-from derivation.conservation import B2, BB, PSI, Q1, Hh, Sf, Sp, disc_primitive, half_trace_primitive
-from derivation.mixture import F1_face, Phi, big_speed_factor, eta, small_flux_m
+from derivation.conservation import (B2, BB, PSI, Q1, Q2, Hh, Sf, Sp, disc_primitive,
+                                     flux_momentum_printed, half_trace_primitive, q2_printed)
+from derivation.mixture import F1_face, Phi, Q3, big_speed_factor, eta, printed_56, small_flux_m
 from derivation.variables import (M, Q1dot, Q2dot, SQRT, TOL, U, curvature_m, flux_mass_m, flux_pressure_m,
                                   flux_transport_m, momentum_tendency, velocity_desingularised)
 from derivation.gravity import omega
@@ -172,4 +173,28 @@ EXPORTS = [
      "Small-grain flux (5.6) from the face's mass flux F₁ = m/g and Φ̄: F₁Φ̄(1 − (1 − η)(1 − Φ̄))."),
     ("big_speed_factor", big_speed_factor, (Phi, eta),
      "Mean speed of the big grains over the bulk's, 1 + (1 − η)Φ̄ (inverse grading (5.5)): bounds every speed of §5."),
+]
+
+# The paper's printed forms of what the kernels evaluate directly.
+pressure_printed = -eps * k * PSI * Q1**2 / (2 * GG)  # (4.3): the ψ term of the flux
+assert sp.expand(flux_momentum_printed - flux_momentum_printed.subs(k, 0) - pressure_printed) == 0
+assert sp.expand(flux_pressure_m - pressure_printed) == 0, "(4.3)"
+_at_face = {Hh: Q1 / SQRT**2, Uu: U, GG: SQRT**2}
+assert sp.expand(q2_printed.rhs.subs(_at_face) - eps * omega * Q1**2 - SQRT * Q1 * U) == 0, "(4.1b): m = √g q₁ ū₂"
+_in_q = {F1_face: (Q2 - eps * omega * Q1**2) / GG, Phi: Q3 / Q1}
+assert sp.simplify(small_flux_m.subs(M, GG * F1_face).subs(_in_q) - printed_56) == 0, "(5.6)"
+
+# The paper's equation and printed form beside each export (reports/derivation.md, derivation.document).
+PAPER = [
+    ("momentum_tendency", "— (d/dt of m = q₂ − εωq₁², (4.1b): the paper advances q₂)", None),
+    ("face_coefficients", "— (the solver's per-scene geometry factors)", None),
+    ("cell_coefficients", "— (the solver's per-scene geometry factors)", None),
+    ("cell_velocity", "— (the solver's desingularised ū₂, Kurganov & Petrova 2007; the paper has none)", None),
+    ("face_state", "(2.33b), (4.2)–(4.3), as a straight-line program", None),
+    ("cell_terms", "(2.33b), (4.3), as a straight-line program", None),
+    ("flux_pressure_m", "(4.3), the ψ part of the flux", pressure_printed),
+    ("momentum_from_velocity", "(4.1b), m = q₂ − εωq₁²", q2_printed),
+    ("small_flux", "(5.6), with F₁ = (q₂ − εωq₁²)/g, Φ̄ = q₃/q₁", printed_56),
+    ("big_speed_factor", "— (the big grains' share of (5.4) under (5.5); the paper prints only the small grains')",
+     None),
 ]

@@ -65,3 +65,8 @@ assert sp.expand(big_speed_factor - lambda_3 - (1 - eta) * (1 - Phi)) == 0  # â‰
 EXPORTS = [
     ("mixture_flux", printed_56, (Q1, Q2, Q3, GG, eps, omega, eta), "Small-grain flux of (5.6)."),
 ]
+# The paper's equation and printed form beside each export (reports/derivation.md, derivation.document):
+# the printed (5.6) is asserted above to be the depth average of (5.4) under (5.5) and the linear profile.
+PAPER = [
+    ("mixture_flux", "(5.6), derived from (5.4)â€“(5.5)", printed_56),
+]

@@ -73,3 +73,12 @@ EXPORTS = [
     ("source", (s1, s2, s3), SOURCE_ARGS,
      "(s₁, s₂, s₃) added to (4.2), (4.3) and (5.6), every term on; needs φ = δ (one k)."),
 ]
+# The paper's equation beside each export (reports/derivation.md, derivation.document): the fields
+# are manufactured, not the paper's; the sources are what they leave in its (4.2), (4.3), (5.6).
+_manufactured = "— (a manufactured field, not in the paper)"
+PAPER = [
+    ("exact_depth", "(2.20), h = H/√g of the manufactured H", None),
+    ("exact_velocity", _manufactured, None),
+    ("exact_small_fraction", _manufactured, None),
+    ("source", "(4.2), (4.3), (5.6), their residual at the manufactured fields", None),
+]

@@ -140,3 +140,13 @@ EXPORTS = [
      f"(s₁, s₂) for (4.2)–(4.3) with the {term} term removed as the solver's switch removes it.")
     for term in TERMS
 ]
+# The paper's equation beside each export (reports/derivation.md, derivation.document): the fields
+# are manufactured, not the paper's; the sources are what they leave in its (4.2)–(4.3).
+_manufactured = "— (a manufactured field, not in the paper)"
+PAPER = [
+    ("exact_vertical_extent", _manufactured, None),
+    ("exact_depth", "(2.20), h = H/√g of the manufactured H", None),
+    ("exact_velocity", _manufactured, None),
+    ("source", "(4.2)–(4.3), their residual at the manufactured fields", None),
+] + [(f"source_without_{term}", f"(4.2)–(4.3) without the {term} term, their residual at the manufactured fields",
+      None) for term in TERMS]

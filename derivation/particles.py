@@ -12,9 +12,9 @@
 import sympy as sp
 
 from derivation.algebra import vanishes
-from derivation.geometry import mu, nu
+from derivation.geometry import a, mu, nu
 from derivation.gravity import A1, A2, b1, b2, omega
-from derivation.units import G, a_m, b, eccentricity, mu_e, omega_of_rate, rho_e
+from derivation.units import G, G_sym, a_m, b, e_sym, eccentricity, mu_e, omega_of_rate, rho_e
 
 x, y, vx, vy = sp.symbols("x y vx vy", real=True)
 Omega = sp.Symbol("Omega", real=True)
@@ -102,4 +102,30 @@ EXPORTS = [
     ("elliptic_nu", nu_of_point, (x, y), "Elliptic ν ∈ (−π, π] of the point (x, y) in units of a, (2.10) inverted."),
     ("tangential_velocity", tangential_velocity, (x, y, vx, vy),
      "u₂ = ĝ₂·v at the elliptic coordinates of (x, y) (units of a), (2.11b); > 0 towards +ν."),
+]
+
+# The paper's printed forms: the position (2.10a,b), the basis (2.11a,b) and the effective gravity
+# (2.6) with the Coriolis term of (2.2), per unit mass; unit vectors are g_i/√g (2.12).
+position_printed = sp.Tuple(a * sp.cosh(mu) * sp.cos(nu), a * sp.sinh(mu) * sp.sin(nu))  # (2.10a,b)
+g1_printed = sp.Tuple(a * sp.sinh(mu) * sp.cos(nu), a * sp.cosh(mu) * sp.sin(nu))  # (2.11a)
+g2_printed = sp.Tuple(-a * sp.cosh(mu) * sp.sin(nu), a * sp.sinh(mu) * sp.cos(nu))  # (2.11b)
+on_unit_body = {a: 1, mu: mu_e}
+assert position_printed.subs(on_unit_body) == sp.Tuple(*surface_point), "(2.10a,b)"
+assert all(vanishes((p / sqrt_g_e - n).subs(mu_e, mu), mu, nu)
+           for p, n in zip(g1_printed.subs(on_unit_body), surface_normal)), "(2.11a): ĝ₁"
+assert all(vanishes(p / sp.sqrt(sp.sinh(mu) ** 2 + sp.sin(nu) ** 2) - t, mu, nu)
+           for p, t in zip(g2_printed.subs(a, 1), tangent_at)), "(2.11b): ĝ₂, the direction of u₂"
+stiffness_printed = sp.Tuple(*(-3 * sp.pi * e_sym / (2 * a_m) * rho_e * G_sym * A + Omega**2
+                               for A in (A1, A2)), 2 * Omega)  # (2.6) along ê₁, ê₂; (2.2): −2Ω×v
+_on_rate = {e_sym: eccentricity, G_sym: G, Omega: rate_of_omega}
+assert all(sp.simplify(p.subs(_on_rate) - c) == 0 for p, c in zip(stiffness_printed, (k_x, k_y, two_Omega)))
+
+# The paper's equation and printed form beside each export (reports/derivation.md, derivation.document).
+PAPER = [
+    ("surface_point", "(2.10a,b) at μ = μ_E, a = 1", position_printed),
+    ("surface_normal", "(2.11a), over √g (2.12), at μ = μ_E, a = 1", g1_printed),
+    ("field_coefficients", "(2.6) and the Coriolis term of (2.2), Ω = ω√(b/a) (2.26)", stiffness_printed),
+    ("elliptic_mu", "— ((2.10) inverted: the paper needs no inverse)", None),
+    ("elliptic_nu", "— ((2.10) inverted: the paper needs no inverse)", None),
+    ("tangential_velocity", "(2.11b), u₂ = ĝ₂·v with ĝ₂ = g₂/√g", g2_printed),
 ]

@@ -181,3 +181,18 @@ EXPORTS = [
     ("stoker_residual", stoker_residual, (h_m, h_l, h_r, g),
      "Stoker's middle-state equation φ(h_m): fan invariant minus shock velocity; one root in (h_r, h_l)."),
 ]
+# The paper's equation beside each export (reports/derivation.md, derivation.document): none, the
+# plain shallow-water system is a test bed of the numerics outside the granular model.
+_outside = "— (plain shallow water, a test bed outside the paper)"
+PAPER = [
+    ("flux", _outside, None),
+    ("discharge", _outside, None),
+    ("velocity", "— (Kurganov & Petrova 2007, (2.17): not an equation of the paper)", None),
+    ("wave_speeds", _outside, None),
+    ("rarefaction_depth", "— (Ritter 1892, Stoker 1957: outside the paper)", None),
+    ("rarefaction_velocity", "— (Ritter 1892, Stoker 1957: outside the paper)", None),
+    ("dry_front_speed", "— (Ritter 1892: outside the paper)", None),
+    ("shock_velocity", "— (Stoker 1957: outside the paper)", None),
+    ("shock_speed", "— (Stoker 1957: outside the paper)", None),
+    ("stoker_residual", "— (Stoker 1957: outside the paper)", None),
+]

@@ -68,6 +68,8 @@ assert sp.simplify(sp.expand_trig(one_minus_x - (1 - xk))) == 0
 k_passive = 2 / sp.cos(phi) ** 2 * (1 + sp.sqrt(one_minus_x)) - 1
 k_active = 2 / sp.cos(phi) ** 2 * xk / (1 + sp.sqrt(one_minus_x)) - 1
 assert sp.simplify(sp.radsimp(k_active.subs(one_minus_x, 1 - xk) - k_active_printed)) == 0
+k_passive_printed = 2 / sp.cos(phi) ** 2 * (1 + sp.sqrt(1 - xk)) - 1
+assert sp.simplify(k_passive.subs(one_minus_x, 1 - xk) - k_passive_printed) == 0, "(2.38), k_pass"
 assert sp.simplify(k_active.subs({phi: 0, delta: 0}) - 1) == 0 and k_passive.subs({phi: 0, delta: 0}) == 1
 # Rankine's values when the bed is smooth (δ = 0).
 _smooth = k_active.subs(delta, 0).subs(sp.sqrt(sp.sin(phi) ** 2), sp.sin(phi))  # 0 ≤ φ < π/2
@@ -166,4 +168,8 @@ PAPER = [
     ("lift_off_far", "(3.11)", printed[1].subs(root_D, sp.sqrt(disc))),
     ("lift_off_near", "(3.11)", printed[0].subs(root_D, sp.sqrt(disc))),
     ("earth_pressure_active", "(2.38)", k_active_printed),
+    ("earth_pressure_passive", "(2.38)", k_passive_printed),
+    ("critical_angle_coefficients", "(3.10), the stationarity condition it solves (printed with an erratum)", None),
+    ("static_bound_upper", "(3.6) solved for ω² at ν; the paper prints only its minimum (3.9) (erratum)", None),
+    ("static_bound_lower", "(3.6) solved for ω² at ν; the paper prints only its maximum (3.9) (erratum)", None),
 ]

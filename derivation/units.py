@@ -67,3 +67,33 @@ EXPORTS = [
      "Spin period T = 2π√(a/b)/ω in s of the non-dimensional rate ω > 0, (2.26)."),
     ("epsilon_of_depth", epsilon_of_depth, (depth_m, a_m), "Thickness ratio ε = H₀/a, §2.4."),
 ]
+
+# The paper's printed forms, with e, G and b as the symbols it prints (e = sech μ_E, G CODATA 2018,
+# b of (2.22) here).
+e_sym, G_sym, b_sym, H0 = sp.symbols("e G b H_0", positive=True)
+u2, u2_star = sp.symbols("u_2 u_2^*", real=True)
+b_printed = 3 * sp.pi * e_sym * rho_e * G_sym / 2  # (2.22)
+t_printed = sp.Eq(t_s, sp.sqrt(a_m / b_sym) * t_star)  # (2.21a)
+u_printed = sp.Eq(u2, sp.sqrt(b_sym * a_m) * u2_star)  # (2.21a)
+omega_printed = sp.Eq(omega, Omega * sp.sqrt(a_m / b_sym))  # (2.26)
+epsilon_printed = sp.Eq(sp.Symbol("epsilon", positive=True), H0 / a_m)  # §2.4
+on_printed = {e_sym: eccentricity, G_sym: G, b_sym: b}
+assert b_printed.subs(on_printed) == b, "(2.22)"
+assert t_printed.rhs.subs(on_printed) == time_scale * t_star and u_printed.rhs.subs(on_printed) == velocity_scale * u2_star
+assert omega_printed.rhs.subs(on_printed) == omega_of_rate, "(2.26)"
+assert sp.simplify(omega_printed.rhs.subs(on_printed).subs(Omega, rate_of_omega) - omega) == 0, "(2.26) inverted"
+assert omega_printed.rhs.subs(on_printed).subs(Omega, 2 * sp.pi / period_s) == omega_of_period, "Ω = 2π/T"
+assert sp.simplify(omega_printed.rhs.subs(on_printed).subs(Omega, 2 * sp.pi / period_of_omega) - omega) == 0
+assert epsilon_printed.rhs.subs(H0, depth_m) == epsilon_of_depth, "ε = H₀/a"
+
+# The paper's equation and printed form beside each export (reports/derivation.md, derivation.document).
+PAPER = [
+    ("gravity_scale", "(2.22), e = sech μ_E (2.9a)", b_printed),
+    ("time_scale", "(2.21a)", t_printed),
+    ("velocity_scale", "(2.21a)", u_printed),
+    ("omega_of_rate", "(2.26)", omega_printed),
+    ("rate_of_omega", "(2.26), solved for Ω", omega_printed),
+    ("omega_of_period", "(2.26), Ω = 2π/T", omega_printed),
+    ("period_of_omega", "(2.26), Ω = 2π/T, solved for T", omega_printed),
+    ("epsilon_of_depth", "§2.4, H₀ the regolith's depth", epsilon_printed),
+]

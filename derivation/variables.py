@@ -8,7 +8,8 @@
 import sympy as sp
 
 from derivation.closure import eps, k, t_
-from derivation.conservation import BB, F1s, F2s, GG, PSI, Q1, Q2, Sc, q1f, q2f
+from derivation.conservation import (BB, F1s, F2s, GG, Hh, PSI, Q1, Q2, Sc, Uu, curvature_printed, flux_mass_printed,
+                                     flux_momentum_printed, q1f, q2_printed, q2f)
 from derivation.gravity import omega
 
 # %% [markdown]
@@ -59,4 +60,25 @@ EXPORTS = [
     ("q2_from_momentum", q2_of_m, (M, Q1, eps, omega), "q₂ = m + εωq₁², (4.1b)."),
     ("velocity_from_momentum", velocity_desingularised, (Q1, M, SQRT, TOL),
      "ū₂ = m/(√g q₁), desingularised for q₁ < q₁,tol (Kurganov & Petrova 2007)."),
+]
+
+# The paper's printed forms are in (q₁, q₂): with q₂ = m + εωq₁² and ū₂ = m/(√g q₁) they are the
+# exports (derivation.conservation asserts the printed forms equal its own).
+_on_m = {Q2: q2_of_m}
+_on_u = {U: u_of_m, GG: SQRT**2}
+assert sp.simplify(flux_mass_m - flux_mass_printed.subs(_on_m)) == 0, "(4.2) in m"
+transport_printed = flux_momentum_printed.subs(k, 0)  # (4.3): the flux but its pressure part
+assert sp.simplify((flux_transport_m - transport_printed.subs(_on_m)).subs(_on_u)) == 0, "(4.3) in m"
+assert sp.simplify((curvature_m - curvature_printed.subs(_on_m)).subs(_on_u)) == 0, "(4.3) in m"
+_on_state_m = {Hh: Q1 / SQRT**2, Uu: u_of_m, GG: SQRT**2}
+assert sp.simplify(q2_printed.rhs.subs(_on_state_m) - q2_of_m) == 0, "(4.1b): q₂ = m + εωq₁²"
+
+# The paper's equation and printed form beside each export (reports/derivation.md, derivation.document).
+PAPER = [
+    ("flux_mass_m", "(4.2), with q₂ = m + εωq₁²", flux_mass_printed),
+    ("flux_transport_m", "(4.3), with q₂ = m + εωq₁²", transport_printed),
+    ("source_curvature_m", "(4.3), with q₂ = m + εωq₁²", curvature_printed),
+    ("q2_from_momentum", "(4.1b), with ū₂ = m/(√g q₁)", q2_printed),
+    ("velocity_from_momentum", "— (the solver's desingularisation, Kurganov & Petrova 2007; the paper has none)",
+     None),
 ]

@@ -5,6 +5,7 @@ errata entries whose proof cites it. (Freshness and byte-stability: tests/test_g
 import ast
 import importlib
 import pathlib
+import re
 
 import sympy as sp
 
@@ -33,9 +34,26 @@ def test_each_declared_printed_form_is_printed_by_sympy_beside_its_equation_numb
         for export, equation, printed in getattr(module, "PAPER", ()):
             assert export in exports, (name, export)  # a table entry names a real export
             entry = _section(name).split(f"#### `{export}(", 1)[1].split("#### ", 1)[0]
-            assert f"Paper: {equation}" in entry and sp.latex(printed) in entry
-            declared += 1
+            assert f"Paper: {equation}" in entry
+            if printed is not None:
+                assert sp.latex(printed) in entry
+                declared += 1
     assert declared >= 12
+
+
+def test_every_export_has_a_paper_entry_and_one_without_an_equation_says_why():
+    """Each export stands beside the paper's equation, or "—" and a reason in parentheses (the
+    solver's own construction, a manufactured field): then no printed form either."""
+    for name in NOTEBOOKS:
+        module = importlib.import_module(f"derivation.{name}")
+        entries = {entry[0]: entry[1:] for entry in module.PAPER}
+        for export in module.EXPORTS:
+            equation, printed = entries[export[0]]  # KeyError: an export without an entry
+            if equation.startswith("—"):
+                assert printed is None and equation.startswith("— (") and equation.endswith(")"), (name, export[0])
+            else:
+                cited = document._EQUATION.search(equation) or re.match(r"§\d", equation)
+                assert equation.startswith(("(", "§")) and cited, (name, export[0])
 
 
 def test_a_derived_quantity_is_its_export_in_sympy_latex():
