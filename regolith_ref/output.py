@@ -14,11 +14,13 @@ that writes beside it. ``--out`` may not be a symbolic link: what it points to i
 replace.
 """
 
+import contextlib
 import glob
 import json
 import os
 import pathlib
 import shutil
+import signal
 import socket
 import tempfile
 
@@ -152,7 +154,8 @@ class Staging:
         self._created = _make_parents(self.folder.parent)
         try:
             clean_stale(self.folder)
-            self.path = pathlib.Path(tempfile.mkdtemp(dir=self.folder.parent, prefix=f".{self.folder.name}."))
+            with _signals_deferred():  # a Ctrl-C between mkdtemp and the assignment would orphan it
+                self.path = pathlib.Path(tempfile.mkdtemp(dir=self.folder.parent, prefix=f".{self.folder.name}."))
             os.chmod(self.path, 0o777 & ~UMASK)  # mkdtemp makes 0700; an output folder is like any other
             write_marker(self.path, command, argv)
         except OSError as error:
@@ -166,13 +169,14 @@ class Staging:
     def commit(self):
         """Replace ``folder`` by the staged output: rename the old aside, the new in, delete the old."""
         try:
-            if self.folder.exists():
-                aside = pathlib.Path(tempfile.mkdtemp(dir=self.folder.parent, prefix=f".{self.folder.name}."))
-                os.replace(self.folder, aside)
-                os.replace(self.path, self.folder)
-                shutil.rmtree(aside)
-            else:
-                os.replace(self.path, self.folder)
+            with _signals_deferred():  # the swap is never left half done by a Ctrl-C or SIGTERM
+                if self.folder.exists():
+                    aside = pathlib.Path(tempfile.mkdtemp(dir=self.folder.parent, prefix=f".{self.folder.name}."))
+                    os.replace(self.folder, aside)
+                    os.replace(self.path, self.folder)
+                    shutil.rmtree(aside)
+                else:
+                    os.replace(self.path, self.folder)
         except BaseException:
             self.discard()
             raise
@@ -185,6 +189,20 @@ class Staging:
                 parent.rmdir()
             except OSError:  # something else was put there meanwhile: leave it
                 break
+
+
+@contextlib.contextmanager
+def _signals_deferred():
+    """Within: SIGINT and SIGTERM wait (delivered on leaving), so that a few file-system steps
+    that must happen together do; where signal masks do not exist, nothing is deferred."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 def _make_parents(parent):
