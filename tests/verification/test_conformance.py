@@ -142,6 +142,19 @@ def test_a_port_that_breaks_the_mass_ledger_fails_it():
     assert not _rows(rows, "dune_break")["mass_ledger"].passed and _rows(rows, "dune_break")["H"].passed
 
 
+def test_a_port_whose_ledger_entries_do_not_add_up_to_its_shed_mass_fails_the_ledger():
+    """The summary can balance (m₀ = m + m_shed) while the ledger's entries lose one cell's loss:
+    the suite reads both (docs/result-format.md: Σ shed_mass = mass_shed)."""
+    def forgetful(scene, **kw):
+        result = solve(scene, **kw)
+        shed = {k: v[1:] for k, v in result.shed.items()}  # the first entry forgotten, the summary kept
+        return dataclasses.replace(result, shed=shed)
+
+    rows = suite.run(ports.in_process(forgetful), ["postcritical_shedding"])
+    shedding = _rows(rows, "postcritical_shedding")
+    assert not shedding["mass_ledger"].passed and shedding["H"].passed and shedding["mass_ledger"].distance > 1e-6
+
+
 def test_a_result_folder_is_read_back_as_the_format_says(tmp_path):
     from regolith_ref.result import save
 
