@@ -4,10 +4,9 @@ Each scene of a batch has its own Δt, output times and stopping. Steps are neve
 an output time (only on t_end): a snapshot between two steps is the linear interpolation in time
 of the states that bracket it, so the trajectory, its step count and its time to rest do not
 depend on which output times were asked for. Linear interpolation keeps h ≥ 0 and the mass exact
-and is second order, like the scheme. A scene stops early when every
-cell rests (m = 0) and every cell's driving force is within its friction bound: the state is then
-a fixed point of the scheme, so nothing changes afterwards and the remaining snapshots are that
-state. A run is refused before it starts when its first CFL step against t_end is beyond
+and is second order, like the scheme. A scene stops early when every cell rests (m = 0) and every
+cell's driving force is within its friction bound: the state is then a fixed point of the scheme,
+so nothing changes afterwards and the remaining snapshots are that state. A run is refused before it starts when its first CFL step against t_end is beyond
 ``numerics.max_steps``, and halted cleanly if it reaches the budget anyway or its step collapses.
 """
 
@@ -24,7 +23,7 @@ from regolith_ref.scene import SceneError
 from regolith_ref.shedding import Ledger
 
 # Consecutive steps too small for numerics.max_steps before the step-collapse guard stops a run:
-# short stiff moments (a redone step, an output time) last a few steps.
+# short stiff moments (a redone step, the last step cut to t_end) last a few steps.
 COLLAPSE_STEPS = 200
 
 
@@ -36,6 +35,7 @@ class Controller:
         self.grid = stepper.grid
         B = len(scenes)
         self.times = [s.times for s in scenes]
+        self.t_end = np.array([s.t_end for s in scenes], float)
         self.next_out = np.zeros(B, int)
         self.snapshots = [[] for _ in scenes]
         self.ledgers = [Ledger() if s.mixture is None else Ledger(small=[]) for s in scenes]
@@ -69,8 +69,7 @@ class Controller:
             self._halt(self.active & ((self.steps >= self.max_steps) | self._collapsed(state.t - before[0])))
             self._remember()
             if self.progress is not None:
-                ends = np.array([s.t_end for s in self.scenes])
-                self.progress(float(np.min(np.where(self.active, state.t / ends, 1.0))))
+                self.progress(float(np.min(np.where(self.active, state.t / self.t_end, 1.0))))
         return [self._result(b) for b in range(len(self.scenes))]
 
     def at_rest(self, tend):
@@ -85,7 +84,7 @@ class Controller:
     def _advance(self, tend):
         """One step of the active scenes, landing exactly on t_end when it reaches it."""
         state, active = self.state, self.active
-        target = np.array([s.t_end for s in self.scenes], float)
+        target = self.t_end
         tau = self.stepper.step_size(state, tend, target, active)
         q1, m, q3, tau, rejected = self.stepper.step(state, tend, tau, active)
         self.rejected += rejected
@@ -181,9 +180,8 @@ class Controller:
         ``numerics.max_steps``, for COLLAPSE_STEPS steps in a row. A stiff moment passes in a few
         steps; a collapse (a near-empty cell's spurious speed) does not, and is stopped when it
         starts instead of after max_steps tiny steps."""
-        ends = np.array([s.t_end for s in self.scenes])
         with np.errstate(divide="ignore", invalid="ignore"):
-            projected = self.steps + np.where(tau > 0.0, (ends - self.state.t) / tau, np.inf)
+            projected = self.steps + np.where(tau > 0.0, (self.t_end - self.state.t) / tau, np.inf)
         over = self.active & (projected > self.max_steps)
         self.over_budget = np.where(over, self.over_budget + 1, 0)
         return self.over_budget >= COLLAPSE_STEPS

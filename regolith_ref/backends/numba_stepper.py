@@ -13,6 +13,7 @@ import numba
 import numpy as np
 
 from regolith_ref._generated import kernels_numba
+from regolith_ref.grid import switched_off
 from regolith_ref.backends import numba_kt
 from regolith_ref.kt import Tendencies
 from regolith_ref.stepper import Stepper
@@ -57,15 +58,10 @@ class NumbaStepper(Stepper):
         """The scenes grouped by the switches their grid turns off, with the kernels for each."""
         grid, B = self.grid, len(self.scenes)
         groups = {}
-        for b in range(B):
-            off = []
-            if grid.omega_coriolis[b, 0] == 0.0:
-                off.append("coriolis")
-            if not (self.cell[1, b].any() or self.face[1, b].any() or self.cell[4, b].any() or self.cell[5, b].any()):
-                off.append("curvature")
-            if grid.k_active[b, 0] == 0.0 and grid.k_passive[b, 0] == 0.0 and not self.cell[5, b].any():
-                off.append("pressure")
-            groups.setdefault(tuple(off), []).append(b)
+        for b in range(B):  # the NumPy backend's rule (grid.switched_off), row by row
+            off = switched_off(*(getattr(grid, name)[b] for name in (
+                "omega_coriolis", "alpha_g2_face", "alpha_g2", "c_beta", "c_beta_p", "k_active", "k_passive")))
+            groups.setdefault(off, []).append(b)
         return [(off, kernels_numba.COMBINATIONS.index(off), np.array(rows, np.int64)) for off, rows in sorted(groups.items())]
 
     def tendencies(self, state):
