@@ -27,7 +27,7 @@ import numpy as np
 from regolith_ref._generated.kernels_numba import _maximum, compiled
 from regolith_ref._generated.scheme_numba import (advanced_time, finite, held, lifts_off, moving_mass, redo_size,
                                                   runs_over, stage_kept, step_lost, step_size)
-from regolith_ref.backends.numba_kt import stage, tendencies
+from regolith_ref.backends.numba_kt import row_stage, row_tendencies, tendencies
 
 BETWEEN, ADVANCED, HANDED_BACK = 0, 1, 2
 PW_BLOCKSIZE = 128  # numpy's pairwise summation: blocks of at most this many, eight accumulators
@@ -111,23 +111,26 @@ def at_rest(q1, m, L1, R, friction, q1_tol):
 
 
 @compiled
-def _stages(b, row, tau, weights, variant, q1, m, q3, source, grid, numerics, q1_tol, tend, work, stage_speed, scratch):
-    """``Stepper._stages`` of the scene ``b`` (``row`` = [b]): every SSP stage into ``work`` = (q₁,
-    m, q₃, the stage tendencies, their speeds); the largest later-stage speed into ``stage_speed``."""
-    w_q1, w_m, w_q3, w_tend, w_speed = work
+def _stages(b, tau, weights, variant, q1, m, q3, source, grid, numerics, q1_tol, tend, work, stage_speed, scratch):
+    """``Stepper._stages`` of the scene ``b``: every SSP stage into ``work`` = (q₁, m, q₃, the
+    stage tendencies), the stage tendencies one set of rows (6, N) that every scene reuses (only
+    the stages of one scene need them at a time); the largest later-stage speed into
+    ``stage_speed``."""
+    w_q1, w_m, w_q3, w_tend = work
     mixture = q3.shape[0] > 0
+    species = 5 if mixture else 0
     stage_speed[b] = 0.0
     for i in range(weights.shape[0]):
         if i == 0:
-            L = tend
+            L1, R, friction, L3 = tend[0, b], tend[1, b], tend[2, b], tend[species, b]
             c_q1, c_m, c_q3 = q1, m, q3
         else:
-            tendencies(variant, row, w_q1, w_m, w_q3, source, grid, numerics, w_tend, w_speed, scratch)
-            stage_speed[b] = _maximum(stage_speed[b], w_speed[b])
-            L = w_tend
+            L1, R, friction, L3 = w_tend[0], w_tend[1], w_tend[2], w_tend[species]
+            speed = row_tendencies(variant, b, w_q1, w_m, w_q3, source, grid, numerics, L1, R, friction, w_tend[3],
+                                   w_tend[4], L3, scratch)
+            stage_speed[b] = _maximum(stage_speed[b], speed)
             c_q1, c_m, c_q3 = w_q1, w_m, w_q3
-        stage(weights[i], row, q1, m, q3, c_q1, c_m, c_q3, L[0], L[1], L[2], L[5 if mixture else 0], tau, q1_tol,
-              w_q1, w_m, w_q3)
+        row_stage(weights[i], b, q1, m, q3, c_q1, c_m, c_q3, L1, R, friction, L3, tau, q1_tol, w_q1, w_m, w_q3)
 
 
 @compiled
@@ -137,17 +140,17 @@ def between_observations(weights, variant_of, grid, numerics, plan, state, count
     (code, whole steps taken). ``plan`` = (cfl, t_end, the next output time, max_steps, the
     collapse guard's length, the positivity bound (τa ≤ it)); ``state`` = (q₁, m, q₃, t, active)
     and ``counters`` = (steps, rejected, over_budget) are the controller's, updated in place;
-    ``tend``, ``speed``: the tendencies at the state, kept current; ``prev`` = (q₁, m, q₃, t) at
-    the start of an ``ADVANCED`` step; ``ledger`` = (row, (t, ν, mass, ū₂, small)), count) and
-    ``history`` = (t, moving fraction, count, the current moving fractions) buffers; ``scratch``:
-    the operator's workspace (``numba_kt.workspace``)."""
+    ``tend``, ``speed``: the tendencies at the state, kept current; ``work``: the stages'
+    (``_stages``); ``prev`` = (q₁, m, q₃, t) at the start of an ``ADVANCED`` step; ``ledger`` =
+    (row, (t, ν, mass, ū₂, small)), count) and ``history`` = (t, moving fraction, count, the
+    current moving fractions) buffers; ``scratch``: the operator's workspace (``numba_kt.workspace``)."""
     cfl, t_end, next_time, max_steps, collapse_steps, limit = plan
     q1, m, q3, t, active = state
     steps, rejected, over_budget = counters
     prev_q1, prev_m, prev_q3, prev_t = prev
     ledger_row, ledger_values, ledger_count = ledger
     history_t, history_moving, history_count, moving = history
-    q1_tol, dnu = grid[5], numerics[0]
+    q1_tol, dnu = grid[3], numerics[0]
     source = np.empty((0, 0, 0))
     B, n = q1.shape
     mixture = q3.shape[0] > 0
@@ -182,8 +185,8 @@ def between_observations(weights, variant_of, grid, numerics, plan, state, count
             tau[b] = step_size(cfl[b], dnu, speed[b], t_end[b] - t[b])
             redo[b] = 0
             while True:
-                _stages(b, single[b], tau, weights, variant_of[b], q1, m, q3, source, grid, numerics, q1_tol, tend, work,
-                        stage_speed, scratch)
+                _stages(b, tau, weights, variant_of[b], q1, m, q3, source, grid, numerics, q1_tol, tend, work, stage_speed,
+                        scratch)
                 if stage_kept(tau[b], stage_speed[b], limit):
                     break
                 if step_lost(stage_speed[b], tau[b], t[b]):

@@ -136,26 +136,60 @@ def workspace(cells):
     return np.zeros((WORKSPACE, cells))
 
 
+# The grid's rows the operator reads, in the order of ``grid_pool``'s index: the cell
+# coefficients, the face ones, g, and the well-balanced option's (W, W at faces, P).
+GRID_ROWS = ("inv_sqrt_g", "alpha_g2", "sqrt_g_b1", "sqrt_g_b2", "c_beta", "c_beta_p",
+             "inv_g_face", "alpha_g2_face", "sqrt_g_b1_face", "c_p_face", "sqrt_g_face", "g_face", "g")
+EQUILIBRIUM_ROWS = ("eq_W", "eq_W_face", "eq_P")
+
+
+def grid_pool(grid, scenes):
+    """(pool, index): each distinct row of the grid's ``GRID_ROWS`` (and ``EQUILIBRIUM_ROWS``
+    where the grid has them) once in ``pool`` (P × N), and ``index[k, b]`` the row of name k of
+    scene b. A batch's scenes share most rows (those of the body's geometry), and a shared row
+    stays in cache from one scene to the next instead of each scene streaming its own copy."""
+    names = GRID_ROWS + (EQUILIBRIUM_ROWS if grid.eq_W is not None else ())
+    rows, seen = [], {}
+    index = np.empty((len(names), scenes), np.int64)
+    for k, name in enumerate(names):
+        values = np.broadcast_to(getattr(grid, name), (scenes, grid.cells))
+        for b in range(scenes):
+            row = np.ascontiguousarray(values[b], float)
+            index[k, b] = seen.setdefault(row.tobytes(), len(rows))
+            if index[k, b] == len(rows):
+                rows.append(row)
+    return np.ascontiguousarray(np.stack(rows)), index
+
+
 @compiled
 def tendencies(variant, rows, q1, m, q3, source, grid, numerics, out, out_speed, work):
     """``kt.tendencies`` of the scenes ``rows``, with the kernels specialised to the switches off
     numbered ``variant`` (``kernels_numba.COMBINATIONS``): writes (L₁, R, f, ū₂, ψ, L₃)
-    into ``out`` (6, B, N) and the largest local speed into ``out_speed`` (B,). ``grid`` = (cell,
-    face, g, eq, constants, q1_tol, eta): ``cell`` = (1/√g, α/g², √g b₁, √g b₂, c_β, c_βp),
-    ``face`` = (1/g, α/g², √g b₁, c_p, √g, g) at faces, ``eq`` = (W, W at faces, P) of the
-    well-balanced option, ``constants`` = (ε, ω, tan δ, k_act, k_pass) per scene; ``numerics`` =
-    (Δν, limiter, θ, velocity variables, k varies); ``q3``, ``eq``, ``source`` of zero rows where
-    there are none; ``work``: the ``workspace``.
+    into ``out`` (6, B, N) and the largest local speed into ``out_speed`` (B,). ``grid`` = (pool,
+    index, constants, q1_tol, eta): the rows of ``grid_pool`` (``GRID_ROWS``, then the
+    well-balanced option's ``EQUILIBRIUM_ROWS``), ``constants`` = (ε, ω, tan δ, k_act, k_pass)
+    per scene; ``numerics`` = (Δν, limiter, θ, velocity variables, k varies); ``q3`` and
+    ``source`` of zero rows where there are none; ``work``: the ``workspace``.
 
     Pass by pass, so that the kernels' loops (``<kernel>_loop``: cell terms, both sides of every
     face, the momentum tendency) and the central fluxes are straight-line loops over j, without
     the switch choice, the periodic index or the resting-face rules inside: those rules are a
     fix-up pass over the faces beside a resting cell, the speed maximum a pass of its own."""
-    cell, face, g, eq, constants, q1_tol, eta = grid
+    mixture = q3.shape[0] > 0
+    for b in rows:
+        out_speed[b] = row_tendencies(variant, b, q1, m, q3, source, grid, numerics, out[0, b], out[1, b], out[2, b],
+                                      out[3, b], out[4, b], out[5 if mixture else 0, b], work)
+
+
+@compiled
+def row_tendencies(variant, b, q1, m, q3, source, grid, numerics, L1, R, friction, u, psi, L3, work):
+    """``tendencies`` of the scene ``b`` into the rows (L₁, R, f, ū₂, ψ, L₃) of N, wherever they
+    are (L₃ not written without a mixture); returns its largest local speed."""
+    pool, index, constants, q1_tol, eta = grid
     dnu, limiter, theta, velocity, k_varies = numerics
     n = q1.shape[1]
     mixture = q3.shape[0] > 0
-    equilibrium = eq.shape[0] > 0
+    equilibrium = index.shape[0] > len(GRID_ROWS)
     slope_theta, central = 2.0 if limiter == 1 else theta, limiter == 2
     v, S, k_cell, du_cell, du_face = work[_V], work[_S], work[_K_CELL], work[_DU_CELL], work[_DU_FACE]
     slope1, slope2, q1_l, q1_r, m_l, m_r = work[_SLOPE1], work[_SLOPE2], work[_Q1_L], work[_Q1_R], work[_M_L], work[_M_R]
@@ -165,121 +199,123 @@ def tendencies(variant, rows, q1, m, q3, source, grid, numerics, out, out_speed,
     C, dC, excess, eq_plus, eq_minus, use = work[_C], work[_DC], work[_EXCESS], work[_EQ_PLUS], work[_EQ_MINUS], work[_USE]
     phi, d_phi, phi_minus, phi_plus = work[_PHI], work[_D_PHI], work[_PHI_MINUS], work[_PHI_PLUS]
     q3_l, q3_r, f3_l, f3_r, L2 = work[_Q3_L], work[_Q3_R], work[_F3_L], work[_F3_R], work[_L2]
-    for b in rows:
-        eps, omega, tan_delta = constants[b, 0], constants[b, 1], constants[b, 2]
-        k_active, k_passive = constants[b, 3], constants[b, 4]
-        tol = q1_tol[b]
-        q1b, mb = q1[b], m[b]
-        u, psi, friction = out[3, b], out[4, b], out[2, b]
+    eps, omega, tan_delta = constants[b, 0], constants[b, 1], constants[b, 2]
+    k_active, k_passive = constants[b, 3], constants[b, 4]
+    tol = q1_tol[b]
+    q1b, mb = q1[b], m[b]
+    inv_sqrt_g, alpha_g2, sqrt_g_b1 = pool[index[0, b]], pool[index[1, b]], pool[index[2, b]]
+    sqrt_g_b2, c_beta, c_beta_p = pool[index[3, b]], pool[index[4, b]], pool[index[5, b]]
+    inv_g_face, alpha_g2_face, sqrt_g_b1_face = pool[index[6, b]], pool[index[7, b]], pool[index[8, b]]
+    c_p_face, sqrt_g_face, g_face, g = pool[index[9, b]], pool[index[10, b]], pool[index[11, b]], pool[index[12, b]]
+    eq_W, eq_W_face, eq_P = (pool[index[13, b]], pool[index[14, b]], pool[index[15, b]]) if equilibrium else (g, g, g)
+    for j in range(n):
+        u[j], v[j] = cell_velocity(q1b[j], mb[j], inv_sqrt_g[j], tol)
+    if k_varies:
+        _stretching(u, mb, du_cell, du_face, dnu)
         for j in range(n):
-            u[j], v[j] = cell_velocity(q1b[j], mb[j], cell[0, b, j], tol)
-        if k_varies:
-            _stretching(u, mb, du_cell, du_face, dnu)
-            for j in range(n):
-                k_cell[j] = earth_pressure(du_cell[j], k_active, k_passive)
-                k_face[j] = earth_pressure(du_face[j], k_active, k_passive)
-        else:
-            k_cell[:] = k_active
-            k_face[:] = k_active
-        cell_terms_loop(variant, q1b, mb, v, cell[1, b], cell[2, b], cell[3, b], cell[4, b], cell[5, b], eps, omega,
-                        k_cell, tan_delta, psi, S, friction)
-        # reconstruction (``kt._reconstruct``): q₁ and m, or q₁ and ū₂ (TVD in the face velocity)
-        _slopes(q1b, slope_theta, central, slope1)
-        _slopes(u if velocity else mb, slope_theta, central, slope2)
-        _faces(q1b, slope1, q1_l, q1_r)
-        _faces(u if velocity else mb, slope2, m_l, m_r)
-        if velocity or limiter == 2:
-            for j in range(n):
-                q1_l[j], q1_r[j] = _maximum(q1_l[j], 0.0), _maximum(q1_r[j], 0.0)
-        if velocity:
-            for j in range(n):
-                m_l[j] = momentum_from_velocity(q1_l[j], m_l[j], face[4, b, j])
-                m_r[j] = momentum_from_velocity(q1_r[j], m_r[j], face[4, b, j])
-        if equilibrium:  # ``balanced.face_masses``: q₁ through the equipotential constant C
-            for j in range(n):
-                C[j] = equipotential_constant(depth_from_mass(q1b[j], g[b, j]), eq[0, b, j], eq[2, b, j])
-            _slopes(C, slope_theta, central, dC)
-            for j in range(n):
-                d = level_slope(dC[j], C[j])
-                plus = mass_from_depth(equipotential_depth_parts(C[j] + 0.5 * d, eq[1, b, j], eq[2, b, j]), face[5, b, j])
-                minus = mass_from_depth(equipotential_depth_parts(C[j] - 0.5 * d, eq[1, b, j - 1], eq[2, b, j]),
-                                        face[5, b, j - 1])
-                eq_plus[j], eq_minus[j], balanced, excess[j] = balanced_faces(q1b[j], plus, minus, slope1[j], tol)
-                use[j] = 1.0 if balanced else 0.0
-            for j in range(n):
-                q1_l[j], q1_r[j] = _maximum(eq_plus[j], 0.0), _maximum(eq_minus[_right(j, n)], 0.0)
-        if mixture:
-            q3b = q3[b]
-            for j in range(n):
-                phi[j] = small_fraction(q1b[j], q3b[j])
-            _slopes(phi, slope_theta, central, d_phi)
-            _face_fractions(phi, d_phi, q1_l, q1_r, phi_minus, phi_plus)
-        if limiter == 2:  # unlimited slopes: a face between two resting cells is at rest (``kt._face_fluxes``)
-            for j in range(n):
-                if mb[j] == 0.0 and mb[_right(j, n)] == 0.0:
-                    m_l[j], m_r[j] = 0.0, 0.0
-        face_state_loop(variant, q1_l, m_l, face[0, b], face[1, b], face[2, b], face[3, b], eps, omega, k_face, tol,
-                        v_l, mf_l, f1_l, f2_l, p_l, a_l)
-        face_state_loop(variant, q1_r, m_r, face[0, b], face[1, b], face[2, b], face[3, b], eps, omega, k_face, tol,
-                        v_r, mf_r, f1_r, f2_r, p_r, a_r)
-        # the central fluxes (``stencils.central_flux``), every face alike
-        if mixture:
-            for j in range(n):
-                jr = _right(j, n)
-                q3_l[j], f3_l[j], s_l = species(phi_plus[j], q1_l[j], f1_l[j], v_l[j] * face[0, b, j], eta[b])
-                q3_r[j], f3_r[j], s_r = species(phi_minus[jr], q1_r[j], f1_r[j], v_r[j] * face[0, b, j], eta[b])
-                a = _maximum(_maximum(a_l[j], a_r[j]), _maximum(s_l, s_r))
-                a_face[j] = a
-                H3[j] = central_flux(f3_l[j], f3_r[j], q3_l[j], q3_r[j], a)
-        else:
-            for j in range(n):
-                a_face[j] = _maximum(a_l[j], a_r[j])
+            k_cell[j] = earth_pressure(du_cell[j], k_active, k_passive)
+            k_face[j] = earth_pressure(du_face[j], k_active, k_passive)
+    else:
+        k_cell[:] = k_active
+        k_face[:] = k_active
+    cell_terms_loop(variant, q1b, mb, v, alpha_g2, sqrt_g_b1, sqrt_g_b2, c_beta, c_beta_p, eps, omega,
+                    k_cell, tan_delta, psi, S, friction)
+    # reconstruction (``kt._reconstruct``): q₁ and m, or q₁ and ū₂ (TVD in the face velocity)
+    _slopes(q1b, slope_theta, central, slope1)
+    _slopes(u if velocity else mb, slope_theta, central, slope2)
+    _faces(q1b, slope1, q1_l, q1_r)
+    _faces(u if velocity else mb, slope2, m_l, m_r)
+    if velocity or limiter == 2:
         for j in range(n):
-            a = a_face[j]
-            H1[j] = central_flux(f1_l[j], f1_r[j], q1_l[j], q1_r[j], a)
-            flux2 = central_flux(f2_l[j], f2_r[j], mf_l[j], mf_r[j], a)
-            H2_out[j], H2_in[j] = flux2, flux2
-        speed = _largest(a_face)
-        _resting_faces(b, n, mb, q1b, tol, psi, S, friction, k_cell, g, eps, variant, dnu, equilibrium, mixture, use, C,
-                       f1_l, f1_r, f2_l, f2_r, p_l, p_r, f3_l, f3_r, H1, H2_out, H2_in, H3)
-        if equilibrium:
-            fastest = -np.inf
+            q1_l[j], q1_r[j] = _maximum(q1_l[j], 0.0), _maximum(q1_r[j], 0.0)
+    if velocity:
+        for j in range(n):
+            m_l[j] = momentum_from_velocity(q1_l[j], m_l[j], sqrt_g_face[j])
+            m_r[j] = momentum_from_velocity(q1_r[j], m_r[j], sqrt_g_face[j])
+    if equilibrium:  # ``balanced.face_masses``: q₁ through the equipotential constant C
+        for j in range(n):
+            C[j] = equipotential_constant(depth_from_mass(q1b[j], g[j]), eq_W[j], eq_P[j])
+        _slopes(C, slope_theta, central, dC)
+        for j in range(n):
+            d = level_slope(dC[j], C[j])
+            plus = mass_from_depth(equipotential_depth_parts(C[j] + 0.5 * d, eq_W_face[j], eq_P[j]), g_face[j])
+            minus = mass_from_depth(equipotential_depth_parts(C[j] - 0.5 * d, eq_W_face[j - 1], eq_P[j]),
+                                    g_face[j - 1])
+            eq_plus[j], eq_minus[j], balanced, excess[j] = balanced_faces(q1b[j], plus, minus, slope1[j], tol)
+            use[j] = 1.0 if balanced else 0.0
+        for j in range(n):
+            q1_l[j], q1_r[j] = _maximum(eq_plus[j], 0.0), _maximum(eq_minus[_right(j, n)], 0.0)
+    if mixture:
+        q3b = q3[b]
+        for j in range(n):
+            phi[j] = small_fraction(q1b[j], q3b[j])
+        _slopes(phi, slope_theta, central, d_phi)
+        _face_fractions(phi, d_phi, q1_l, q1_r, phi_minus, phi_plus)
+    if limiter == 2:  # unlimited slopes: a face between two resting cells is at rest (``kt._face_fluxes``)
+        for j in range(n):
+            if mb[j] == 0.0 and mb[_right(j, n)] == 0.0:
+                m_l[j], m_r[j] = 0.0, 0.0
+    face_state_loop(variant, q1_l, m_l, inv_g_face, alpha_g2_face, sqrt_g_b1_face, c_p_face, eps, omega, k_face, tol,
+                    v_l, mf_l, f1_l, f2_l, p_l, a_l)
+    face_state_loop(variant, q1_r, m_r, inv_g_face, alpha_g2_face, sqrt_g_b1_face, c_p_face, eps, omega, k_face, tol,
+                    v_r, mf_r, f1_r, f2_r, p_r, a_r)
+    # the central fluxes (``stencils.central_flux``), every face alike
+    if mixture:
+        for j in range(n):
+            jr = _right(j, n)
+            q3_l[j], f3_l[j], s_l = species(phi_plus[j], q1_l[j], f1_l[j], v_l[j] * inv_g_face[j], eta[b])
+            q3_r[j], f3_r[j], s_r = species(phi_minus[jr], q1_r[j], f1_r[j], v_r[j] * inv_g_face[j], eta[b])
+            a = _maximum(_maximum(a_l[j], a_r[j]), _maximum(s_l, s_r))
+            a_face[j] = a
+            H3[j] = central_flux(f3_l[j], f3_r[j], q3_l[j], q3_r[j], a)
+    else:
+        for j in range(n):
+            a_face[j] = _maximum(a_l[j], a_r[j])
+    for j in range(n):
+        a = a_face[j]
+        H1[j] = central_flux(f1_l[j], f1_r[j], q1_l[j], q1_r[j], a)
+        flux2 = central_flux(f2_l[j], f2_r[j], mf_l[j], mf_r[j], a)
+        H2_out[j], H2_in[j] = flux2, flux2
+    speed = _largest(a_face)
+    _resting_faces(n, mb, q1b, tol, psi, S, friction, k_cell, g, eps, variant, dnu, equilibrium, mixture, use, C,
+                   f1_l, f1_r, f2_l, f2_r, p_l, p_r, f3_l, f3_r, H1, H2_out, H2_in, H3)
+    if equilibrium:
+        fastest = -np.inf
+        for j in range(n):
+            fastest = _maximum(fastest, excess_speed(excess[j], a_face[j - 1], a_face[j]))
+        speed = _maximum(speed, fastest)
+    if equilibrium:  # ``balanced.source_at_rest``: the cell's own equilibrium pressures
+        for j in range(n):
+            if use[j] == 0.0:
+                continue
+            q1_plus = mass_from_depth(equipotential_depth_parts(C[j], eq_W_face[j], eq_P[j]), g_face[j])
+            q1_minus = mass_from_depth(equipotential_depth_parts(C[j], eq_W_face[j - 1], eq_P[j]), g_face[j - 1])
+            p_plus = face_state(variant, _maximum(q1_plus, 0.0), 0.0, inv_g_face[j], alpha_g2_face[j], sqrt_g_b1_face[j],
+                                c_p_face[j], eps, omega, 1.0, tol)[4]
+            p_minus = face_state(variant, _maximum(q1_minus, 0.0), 0.0, inv_g_face[j - 1], alpha_g2_face[j - 1],
+                                 sqrt_g_b1_face[j - 1], c_p_face[j - 1], eps, omega, 1.0, tol)[4]
+            s_rest = cell_terms(variant, q1b[j], 0.0, 0.0, alpha_g2[j], sqrt_g_b1[j], sqrt_g_b2[j], c_beta[j],
+                                c_beta_p[j], eps, omega, 1.0, tan_delta)[1]
+            S[j] = balanced_source(S[j], s_rest, p_plus, p_minus, dnu, True)
+    _divergence(H1, H1, dnu, L1)
+    L2[0] = momentum_balance(H2_in[n - 1], H2_out[0], dnu, S[0])
+    for j in range(1, n):
+        L2[j] = momentum_balance(H2_in[j - 1], H2_out[j], dnu, S[j])
+    if source.shape[1] > 0:
+        for j in range(n):
+            L1[j] = L1[j] + source[0, b, j]
+            L2[j] = L2[j] + source[1, b, j]
+    if mixture:
+        _divergence(H3, H3, dnu, L3)
+        if source.shape[0] > 2:
             for j in range(n):
-                fastest = _maximum(fastest, excess_speed(excess[j], a_face[j - 1], a_face[j]))
-            speed = _maximum(speed, fastest)
-        out_speed[b] = speed
-        L1, R, L3 = out[0, b], out[1, b], out[5 if mixture else 0, b]
-        if equilibrium:  # ``balanced.source_at_rest``: the cell's own equilibrium pressures
-            for j in range(n):
-                if use[j] == 0.0:
-                    continue
-                q1_plus = mass_from_depth(equipotential_depth_parts(C[j], eq[1, b, j], eq[2, b, j]), face[5, b, j])
-                q1_minus = mass_from_depth(equipotential_depth_parts(C[j], eq[1, b, j - 1], eq[2, b, j]), face[5, b, j - 1])
-                p_plus = face_state(variant, _maximum(q1_plus, 0.0), 0.0, face[0, b, j], face[1, b, j], face[2, b, j],
-                                    face[3, b, j], eps, omega, 1.0, tol)[4]
-                p_minus = face_state(variant, _maximum(q1_minus, 0.0), 0.0, face[0, b, j - 1], face[1, b, j - 1],
-                                     face[2, b, j - 1], face[3, b, j - 1], eps, omega, 1.0, tol)[4]
-                s_rest = cell_terms(variant, q1b[j], 0.0, 0.0, cell[1, b, j], cell[2, b, j], cell[3, b, j], cell[4, b, j],
-                                    cell[5, b, j], eps, omega, 1.0, tan_delta)[1]
-                S[j] = balanced_source(S[j], s_rest, p_plus, p_minus, dnu, True)
-        _divergence(H1, H1, dnu, L1)
-        L2[0] = momentum_balance(H2_in[n - 1], H2_out[0], dnu, S[0])
-        for j in range(1, n):
-            L2[j] = momentum_balance(H2_in[j - 1], H2_out[j], dnu, S[j])
-        if source.shape[1] > 0:
-            for j in range(n):
-                L1[j] = L1[j] + source[0, b, j]
-                L2[j] = L2[j] + source[1, b, j]
-        if mixture:
-            _divergence(H3, H3, dnu, L3)
-            if source.shape[0] > 2:
-                for j in range(n):
-                    L3[j] = L3[j] + source[2, b, j]
-        momentum_tendency_loop(variant, L1, L2, q1b, eps, omega, R)
+                L3[j] = L3[j] + source[2, b, j]
+    momentum_tendency_loop(variant, L1, L2, q1b, eps, omega, R)
+    return speed
 
 
 @compiled
-def _resting_faces(b, n, mb, q1b, tol, psi, S, friction, k_cell, g, eps, variant, dnu, equilibrium, mixture, use, C,
+def _resting_faces(n, mb, q1b, tol, psi, S, friction, k_cell, g, eps, variant, dnu, equilibrium, mixture, use, C,
                    f1_l, f1_r, f2_l, f2_r, p_l, p_r, f3_l, f3_r, H1, H2_out, H2_in, H3):
     """``kt._resting_faces`` with ``kt.holding_faces`` (the scheme's ``face_rule``, ``holds``,
     ``level_face``, ``resting_flux``, ``resting_momentum_flux``) at the faces beside a resting
@@ -291,8 +327,8 @@ def _resting_faces(b, n, mb, q1b, tol, psi, S, friction, k_cell, g, eps, variant
         if not (rest_l or rest_r):
             continue
         dry_l, dry_r = q1b[j] < tol, q1b[jr] < tol
-        pl = flux_pressure_m(variant, wet_part(q1b[j], dry_l), g[b, j], psi[j], eps, k_cell[j])
-        pr = flux_pressure_m(variant, wet_part(q1b[jr], dry_r), g[b, jr], psi[jr], eps, k_cell[jr])
+        pl = flux_pressure_m(variant, wet_part(q1b[j], dry_l), g[j], psi[j], eps, k_cell[j])
+        pr = flux_pressure_m(variant, wet_part(q1b[jr], dry_r), g[jr], psi[jr], eps, k_cell[jr])
         drive = face_drive(pressure_drive(pl, pr, dnu), wet_part(S[j], dry_l), wet_part(S[jr], dry_r))
         holding = holds(drive, face_bound(wet_part(friction[j], dry_l), wet_part(friction[jr], dry_r)))
         if equilibrium:  # ``balanced.level_faces``: held by the balance, not by friction
@@ -309,13 +345,21 @@ def stage(a, rows, q1_0, m_0, q3_0, q1, m, q3, L1, R, friction, L3, tau, q1_tol,
     """One SSP stage of ``Stepper._block_stages`` in the scenes ``rows``: the Euler sub-step, the
     friction clamp (``friction.clamp``), the Shu–Osher combination, the dry cells' momentum set to
     0. Cell by cell, so ``out`` may be the current stage's arrays (not the start's)."""
-    n = q1.shape[1]
     mixture = q3.shape[0] > 0
     for b in rows:
-        t, dry = tau[b], q1_tol[b]
-        for j in range(n):
-            q1_new = stage_mass(a, q1_0[b, j], euler_mass(q1[b, j], L1[b, j], t))
-            m_new = stage_momentum(a, m_0[b, j], euler_momentum(m[b, j], R[b, j], friction[b, j], t), q1_new, dry)
-            out_q1[b, j], out_m[b, j] = q1_new, m_new
-            if mixture:
-                out_q3[b, j] = stage_small(a, q3_0[b, j], q3[b, j], L3[b, j], t)
+        row_stage(a, b, q1_0, m_0, q3_0, q1, m, q3, L1[b], R[b], friction[b], L3[b] if mixture else L1[b], tau, q1_tol,
+                  out_q1, out_m, out_q3)
+
+
+@compiled
+def row_stage(a, b, q1_0, m_0, q3_0, q1, m, q3, L1, R, friction, L3, tau, q1_tol, out_q1, out_m, out_q3):
+    """``stage`` of the scene ``b`` with its tendencies' rows (L₁, R, f, L₃) of N, wherever they are."""
+    n = q1.shape[1]
+    mixture = q3.shape[0] > 0
+    t, dry = tau[b], q1_tol[b]
+    for j in range(n):
+        q1_new = stage_mass(a, q1_0[b, j], euler_mass(q1[b, j], L1[j], t))
+        m_new = stage_momentum(a, m_0[b, j], euler_momentum(m[b, j], R[j], friction[j], t), q1_new, dry)
+        out_q1[b, j], out_m[b, j] = q1_new, m_new
+        if mixture:
+            out_q3[b, j] = stage_small(a, q3_0[b, j], q3[b, j], L3[j], t)

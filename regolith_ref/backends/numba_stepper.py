@@ -33,13 +33,7 @@ class NumbaStepper(Stepper):
         super().__init__(scenes, grid, source)
         B, N = len(scenes), grid.cells
 
-        def rows(*names):
-            return np.ascontiguousarray(np.stack([np.broadcast_to(getattr(grid, n), (B, N)) for n in names]))
-
-        self.cell = rows("inv_sqrt_g", "alpha_g2", "sqrt_g_b1", "sqrt_g_b2", "c_beta", "c_beta_p")
-        self.face = rows("inv_g_face", "alpha_g2_face", "sqrt_g_b1_face", "c_p_face", "sqrt_g_face", "g_face")
-        self.eq = rows("eq_W", "eq_W_face", "eq_P") if grid.eq_W is not None else np.empty((0, 0, 0))
-        self.g = rows("g")[0]
+        self.pool, self.pool_index = numba_kt.grid_pool(grid, B)
         self.constants = np.ascontiguousarray(np.hstack([grid.epsilon, grid.omega_coriolis, grid.tan_delta,
                                                          grid.k_active, grid.k_passive]))
         limiter, theta, variables = self.numerics
@@ -86,7 +80,7 @@ class NumbaStepper(Stepper):
         speed = np.empty(q1.shape[0])
         eta, q1_tol = self._per_scene(state)
         q1, m, q3 = np.ascontiguousarray(q1), np.ascontiguousarray(m), np.ascontiguousarray(q3) if mixture else EMPTY
-        grid_arrays = (self.cell, self.face, self.g, self.eq, self.constants, q1_tol, eta)
+        grid_arrays = (self.pool, self.pool_index, self.constants, q1_tol, eta)
         numerics = (float(grid.dnu), *self.flags)
         for off, variant, group in self.groups:
             self._call(("tendencies", off), numba_kt.tendencies, variant, group, q1, m, q3, source, grid_arrays, numerics,
@@ -141,7 +135,7 @@ class NumbaStepper(Stepper):
                 work["tend"][i] = x
             work["speed"][:] = tend.speed[:, 0]
         eta, q1_tol = self._per_scene(state)
-        grid_arrays = (self.cell, self.face, self.g, self.eq, self.constants, q1_tol, eta)
+        grid_arrays = (self.pool, self.pool_index, self.constants, q1_tol, eta)
         numerics = (float(self.grid.dnu), *self.flags)
         t_end, next_time, max_steps, collapse_steps = plan
         moving = state.moving_fraction()
@@ -151,7 +145,7 @@ class NumbaStepper(Stepper):
             self.weights_array, self.variant_of, grid_arrays, numerics,
             (self.cfl, t_end, next_time, max_steps, collapse_steps, positivity_bound(self.grid.dnu)),
             (state.q1, state.m, q3, state.t, active), counters, work["tend"], work["speed"],
-            (work["q1"], work["m"], work["q3"], work["stage_tend"], work["stage_speed"]),
+            (work["q1"], work["m"], work["q3"], work["stage_tend"]),
             (work["prev_q1"], work["prev_m"], work["prev_q3"], work["prev_t"]), self.shedding, self.grid.nu,
             (work["ledger_row"], work["ledger_values"], counts[0:1]), (work["history_t"], work["history_moving"],
                                                                       counts[1:2], moving), self.operator_work)
@@ -174,8 +168,8 @@ class NumbaStepper(Stepper):
             shape_q3 = (B, N) if mixture else (0, 0)
             ledger = LEDGER_STEPS * B * N
             self._work = dict(tend=np.zeros((species, B, N)), speed=np.zeros(B), q1=np.zeros((B, N)),
-                              m=np.zeros((B, N)), q3=np.zeros(shape_q3), stage_tend=np.zeros((species, B, N)),
-                              stage_speed=np.zeros(B), prev_q1=np.zeros((B, N)), prev_m=np.zeros((B, N)),
+                              m=np.zeros((B, N)), q3=np.zeros(shape_q3), stage_tend=np.zeros((species, N)),
+                              prev_q1=np.zeros((B, N)), prev_m=np.zeros((B, N)),
                               prev_q3=np.zeros(shape_q3), prev_t=np.zeros(B), ledger_row=np.zeros(ledger, np.int64),
                               ledger_values=np.zeros((ledger, 5)), history_t=np.zeros((HISTORY_STEPS, B)),
                               history_moving=np.zeros((HISTORY_STEPS, B)))
