@@ -233,3 +233,26 @@ def test_the_pipelined_largest_speed_is_the_running_maximum_bit_for_bit(n):
         got = _largest(a)
         assert (np.isnan(got) and np.isnan(running)) or (got == running and np.signbit(got) == np.signbit(running))
         assert np.isnan(got) or got == np.max(a)
+
+
+def test_the_grid_pool_gives_back_every_row_of_every_scene_and_shares_the_equal_ones():
+    """``numba_kt.grid_pool``: ``pool[index[k, b]]`` is scene b's row ``GRID_ROWS[k]`` bit for bit
+    (also the well-balanced option's rows); a batch differing in ω alone shares the body's
+    geometry (one row of √g terms for all) but not b₁, b₂; scenes on different bodies share none of
+    their √g rows."""
+    from regolith_ref.backends.numba_kt import EQUILIBRIUM_ROWS, GRID_ROWS, grid_pool
+    from regolith_ref.model.grid import build_grid
+
+    scenes = [FIG11A.replace(omega=FIG11A.omega + 1e-3 * i) for i in range(4)] + [FIG11A.replace(mu_e=0.5)]
+    for batch, names in ((scenes, GRID_ROWS), ([s.replace(variables="equilibrium") for s in scenes],
+                                              GRID_ROWS + EQUILIBRIUM_ROWS)):
+        grid = build_grid(batch)
+        pool, index = grid_pool(grid, len(batch))
+        assert index.shape == (len(names), len(batch))
+        for k, name in enumerate(names):
+            rows = np.broadcast_to(getattr(grid, name), (len(batch), grid.cells))
+            for b in range(len(batch)):
+                assert pool[index[k, b]].tobytes() == np.ascontiguousarray(rows[b], float).tobytes(), (name, b)
+        shared = {name: len(set(index[k, :4])) for k, name in enumerate(names)}
+        assert shared["inv_sqrt_g"] == shared["g_face"] == 1 and shared["sqrt_g_b1"] == shared["sqrt_g_b2"] == 4
+        assert index[names.index("inv_sqrt_g"), 4] != index[names.index("inv_sqrt_g"), 0]
