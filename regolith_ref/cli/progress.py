@@ -30,7 +30,7 @@ def run_bar(controller, t_end, quiet=False, stream=None):
 
     def update(fraction):
         bar.n = fraction * float(t_end)
-        bar.set_postfix_str(f"steps {int(controller.steps[0])}, moving {controller.history[-1][1][0]:.3g}",
+        bar.set_postfix_str(f"steps {int(controller.steps[0])}, moving {controller.moving_now[0]:.3g}",
                             refresh=False)
         bar.update(0)  # redraws at most every bar.mininterval seconds
 

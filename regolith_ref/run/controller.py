@@ -48,7 +48,9 @@ class Controller:
         self.collapsed = np.zeros(B, bool)  # halted by the step-collapse guard (a failure: the CLI exits 1)
         self.over_budget = np.zeros(B, int)  # consecutive steps whose size projects past max_steps
         self.rejected = np.zeros(B, int)
-        self.history = []  # (t, moving mass fraction, active) after every step: ``settling``
+        # Blocks (t, moving mass fraction, active) of the steps taken, t and the fraction a row per
+        # step (k × B), active per scene (B): ``settling`` reads each scene's column
+        self.history = []
 
     def run(self):
         """Every scene to its end: the list of ``Result``s."""
@@ -102,7 +104,7 @@ class Controller:
     def _enter(self, interval, tend):
         """The whole steps a backend took between observations, as this loop records them."""
         active = self.active.copy()
-        self.history.extend(zip(interval.history_t, interval.history_moving, [active] * interval.taken))
+        self.history.append((interval.history_t, interval.history_moving, active))
         for b, (t, nu, mass, u, small) in zip(interval.shed_rows, interval.shed):
             ledger = self.ledgers[b]
             ledger.t.append(float(t))
@@ -143,7 +145,12 @@ class Controller:
 
     def _remember(self):
         """Keep (t, moving mass fraction): when a run settles is a threshold on it (``settling``)."""
-        self.history.append((self.state.t.copy(), self.state.moving_fraction(), self.active.copy()))
+        self.history.append((self.state.t[None].copy(), self.state.moving_fraction()[None], self.active.copy()))
+
+    @property
+    def moving_now(self):
+        """Each scene's moving mass fraction after the last step (``State.moving_fraction``)."""
+        return self.history[-1][1][-1]
 
     def _snapshot(self, b, time):
         self.snapshots[b].append((time, *self.state.row(b)))
@@ -259,8 +266,8 @@ class Controller:
 
     def _history(self, b):
         """Scene b's (t, moving mass fraction) after every step it took (and at t = 0)."""
-        steps = [(t[b], moving[b]) for t, moving, active in self.history if active[b]]
-        if not steps or steps[-1][0] != self.t_final[b]:
-            steps.append((self.t_final[b], self.history[-1][1][b]))
-        t, moving = (np.array(x) for x in zip(*steps))
+        blocks = [(t[:, b], moving[:, b]) for t, moving, active in self.history if active[b]]
+        t, moving = (np.concatenate(x) for x in zip(*blocks)) if blocks else (np.empty(0), np.empty(0))
+        if not t.size or t[-1] != self.t_final[b]:
+            t, moving = np.append(t, self.t_final[b]), np.append(moving, self.moving_now[b])
         return t, moving
