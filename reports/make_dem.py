@@ -26,6 +26,7 @@ from regolith_ref._generated import units as scales
 from regolith_ref.model.body import Body
 from regolith_ref.dem import figures, mapping
 from regolith_ref.dem.heap import pour
+from regolith_ref.dem.params import DemParams
 from regolith_ref.dem.run import run as run_dem
 from regolith_ref.analysis.settling import settling_time
 from regolith_ref.model.scene import read_toml
@@ -76,6 +77,9 @@ CALIBRATED_ALSO = [("a", "seed1", {"mu_gg": 0.09, "mu_gw": 0.03, "size_spread": 
                    ("a", "sizes10", {"mu_gg": 0.05, "mu_gw": 0.05}),
                    ("a", "closest", {"mu_gg": 0.06, "mu_gw": 0.1}),
                    ("a", "rolling", {"mu_gg": 0.03, "mu_gw": 0.05, "rolling_mu": 0.06})]
+# The same at table 1's full size (a = 1000 m): another draw of (a)'s calibrated sizes, imported
+# (``--import-full a DIR --also seed1``) from the scene full_scenes() writes for it.
+CALIBRATED_ALSO_FULL = [("a", "seed1", {**CALIBRATED["a"], "seed": 1})]
 # How the report names the rows of CALIBRATED_ALSO (their tags name the files).
 ALSO_LABELS = {"seed1": "seed 1", "sizes10": "sizes ±10 %"}
 CALIBRATED_T_END = 15.0
@@ -362,12 +366,15 @@ def main(argv=None):
     parser.add_argument("--import-full", nargs=2, metavar=("PANEL", "DIR"),
                         help="keep the finished full-size calibrated run of figure 22(PANEL) that `regolith dem "
                              "reports/data/dem/scenes/fig22PANEL_full_calibrated.toml --out DIR` wrote (no report)")
+    parser.add_argument("--also", choices=sorted({tag for _, tag, _ in CALIBRATED_ALSO_FULL}),
+                        help="with --import-full: the run is of that other calibrated table "
+                             "(fig22PANEL_full_calibrated_ALSO.toml)")
     args = parser.parse_args(argv)
     DATA.mkdir(parents=True, exist_ok=True)
     FIGURES.mkdir(parents=True, exist_ok=True)
     CALIBRATION_DIR.mkdir(parents=True, exist_ok=True)
     if args.import_full:
-        print(import_full(*args.import_full))
+        print(import_full(*args.import_full, also=args.also))
         return
     if args.only == "calibrated":
         cases = {panel: (name, mu_gg) for panel, name, omega, delta, mu_gg in CASES}
@@ -447,6 +454,14 @@ def main(argv=None):
     for panel, tag, table in CALIBRATED_ALSO:
         row, arrays, H_c = compare(f"fig22{panel}_a100_calibrated_{tag}", panel,
                                    calibrated_scene(cases[panel], 100.0, table), args.reuse)
+        row["crests"] = crests(arrays["H"][-1], H_c, row["axis"])
+        row["also"] = ALSO_LABELS.get(tag, tag)
+        also.append(row)
+    for panel, tag, table in CALIBRATED_ALSO_FULL:
+        kept = f"fig22{panel}_a{FULL[0]:g}_calibrated_{tag}"
+        if not (DATA / f"{kept}.npz").exists():
+            continue
+        row, arrays, H_c = compare(kept, panel, calibrated_scene(cases[panel], FULL[0], table, FULL_T_END), True)
         row["crests"] = crests(arrays["H"][-1], H_c, row["axis"])
         row["also"] = ALSO_LABELS.get(tag, tag)
         also.append(row)
@@ -915,14 +930,18 @@ FULL_T_END, FULL_MAX_STEPS = 30.0, 400_000
 FULL = (1000.0,)
 
 
-def import_full(panel, directory):
+def import_full(panel, directory, also=None):
     """Keep the full-size calibrated run of 22(``panel``) in ``directory`` (its result.npz and
     summary.json, as ``de_run`` keeps a run) after checking that it ran this script's scene (to its
-    t_end or an earlier one: the report compares both at the DE's last time) and its grains."""
+    t_end or an earlier one: the report compares both at the DE's last time) and its grains;
+    ``also``: of that other table of ``CALIBRATED_ALSO_FULL``."""
     if panel not in ("a", "c"):
         raise SystemExit(f"--import-full: PANEL must be a or c (got {panel!r})")
     directory = pathlib.Path(directory)
-    expected = full_scenes()[("a", "c").index(panel)]
+    suffix = f"_{also}" if also else ""
+    expected = next((path for path in full_scenes() if path.stem == f"fig22{panel}_full_calibrated{suffix}"), None)
+    if expected is None:
+        raise SystemExit(f"--import-full: no full-size scene of 22({panel}) with --also {also}")
     summary = json.loads((directory / "summary.json").read_text())
     argv = json.loads((directory / ".regolith-output").read_text())["argv"]
     if argv[1:2] != ["--resume"]:  # a resumed run's marker names its checkpoint, which is gone
@@ -930,10 +949,11 @@ def import_full(panel, directory):
         if ran.replace(t_end=FULL_T_END) != Scene.from_toml(expected):
             raise SystemExit(f"--import-full: {directory} ran {argv[1]}, not {expected.relative_to(ROOT)} "
                              "(to its t_end or an earlier one)")
-    if summary["grains_initial"] != _full_grains(panel):
+    grains = _full_grains(DemParams.from_table(dict(Scene.from_toml(expected).dem)))
+    if summary["grains_initial"] != grains:
         raise SystemExit(f"--import-full: {directory} is not a run of {expected.relative_to(ROOT)} "
-                         f"({summary['grains_initial']} grains, not {_full_grains(panel)})")
-    tag = f"fig22{panel}_a{FULL[0]:g}_calibrated"
+                         f"({summary['grains_initial']} grains, not {grains})")
+    tag = f"fig22{panel}_a{FULL[0]:g}_calibrated{suffix}"
     for source, target in (("result.npz", f"{tag}.npz"), ("summary.json", f"{tag}.json")):
         (DATA / target).write_bytes((directory / source).read_bytes())
     return f"kept {tag}: t_final {summary['t_final']:.3g}, {summary['steps']} steps, {summary['wall_s']:.0f} s"
@@ -944,27 +964,26 @@ def full_scenes():
     folder = DATA / "scenes"
     folder.mkdir(exist_ok=True)
     paths = []
-    for panel, name, omega, delta, mu_gg in CASES:
-        if panel == "b":
-            continue
-        table = CALIBRATED[panel]
-        mapping_ = scene_mapping(name, 1000.0, table["mu_gg"], FULL_T_END,
+    names = {panel: name for panel, name, *_ in CASES}
+    tables = [(panel, "", CALIBRATED[panel], "the calibrated [dem] keys") for panel in ("a", "c")]
+    tables += [(panel, f"_{tag}", table, f"the calibrated [dem] keys, {ALSO_LABELS.get(tag, tag)}")
+               for panel, tag, table in CALIBRATED_ALSO_FULL]
+    for panel, suffix, table, what in tables:
+        mapping_ = scene_mapping(names[panel], 1000.0, table["mu_gg"], FULL_T_END,
                                  **{k: v for k, v in table.items() if k != "mu_gg"})
         mapping_["numerics"]["max_steps"] = FULL_MAX_STEPS
         Scene.from_dict(mapping_)
-        path = folder / f"fig22{panel}_full_calibrated.toml"
-        path.write_text(f"# Figure 22({panel}) at table 1's full size with the calibrated [dem] keys "
+        path = folder / f"fig22{panel}_full_calibrated{suffix}.toml"
+        path.write_text(f"# Figure 22({panel}) at table 1's full size with {what} "
                         "(reports/make_dem.py writes this file).\n" + toml_text(mapping_))
         paths.append(path)
     return paths
 
 
-def _full_grains(panel):
-    """The flowing grains of table 1's full size (a = 1000 m) with the calibrated [dem] keys of ``panel``."""
+def _full_grains(params):
+    """The flowing grains of table 1's full size (a = 1000 m) with the [dem] keys ``params``."""
     from regolith_ref.dem import system
-    from regolith_ref.dem.params import DemParams
 
-    params = DemParams.from_table(CALIBRATED[panel])
     return len(system.build(0.4, 1000.0, 4.0, params).flow)
 
 
@@ -978,11 +997,11 @@ def _not_done(calibrated):
         rates = [r["de"]["grain_steps_per_s"] for r in calibrated if r["panel"] == panel and "also" not in r
                  and r["a"] == max(SMALL)]
         if rates:
-            grains = _full_grains(panel)
+            grains = _full_grains(DemParams.from_table(CALIBRATED[panel]))
             estimates.append(f"22({panel}): {grains} grains × {steps} steps = {grains * steps:.3g} grain-steps, "
                              f"{grains * steps / rates[0] / 3600:.1f} h at the {rates[0]:.3g} grain-steps/s measured on "
                              f"this host (one core, shared) in the a = {max(SMALL):g} m calibrated run")
-    paths = [path for path in full_scenes() if path.stem[5] in panels]
+    paths = [path for path in full_scenes() if path.stem in [f"fig22{p}_full_calibrated" for p in panels]]
     return [
         "## Not done here: the full size, calibrated, of " + " and ".join(f"22({p})" for p in panels),
         "",
