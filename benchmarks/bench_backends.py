@@ -160,25 +160,32 @@ def attainable(repeats):
     return rates
 
 
-def breakdown(cells, repeats):
+def breakdown(cells, repeats, flowing_at=1.0):
     """Where a compiled step's time goes, at N = ``cells``: the operator's CPU time per cell in a
-    batch of 64 (the work), and per call for one scene (the work plus a call's fixed cost)."""
+    batch of 64 (the work), and per call for one scene (the work plus a call's fixed cost), on
+    the layer as it starts (every cell at rest: every face through the resting-face rule) and at
+    t = ``flowing_at`` (most of it moving, as in most of the cell-step runs' steps)."""
     from regolith_ref.run.solver import runner
 
     base = Scene.from_toml(ROOT / "scenes" / "fig11a.toml").replace(cells=cells, output_times=(), backend="numba")
     out = {}
     for batch in (64, 1):
-        stepper, state = (lambda c: (c.stepper, c.state))(runner([base.replace(omega=base.omega + 1e-4 * i)
-                                                                    for i in range(batch)]))
-        calls = max(10, 20000 // batch)
-        best = np.inf
-        for _ in range(repeats):
-            cpu = time.process_time()
-            for _ in range(calls):
-                stepper.tendencies(state)
-            best = min(best, (time.process_time() - cpu) / calls)
-        out[f"operator_us_per_call_batch_{batch}"] = 1e6 * best
-        out[f"operator_ns_per_cell_batch_{batch}"] = 1e9 * best / (batch * cells)
+        for when, t_end in (("_at_rest", None), ("", flowing_at)):
+            controller = runner([base.replace(omega=base.omega + 1e-4 * i, **({"t_end": t_end} if t_end else {}))
+                                 for i in range(batch)])
+            if t_end:
+                controller.run()
+            stepper, state = controller.stepper, controller.state
+            calls = max(10, 20000 // batch)
+            best = np.inf
+            for _ in range(repeats):
+                cpu = time.process_time()
+                for _ in range(calls):
+                    stepper.tendencies(state)
+                best = min(best, (time.process_time() - cpu) / calls)
+            out[f"operator_us_per_call_batch_{batch}{when}"] = 1e6 * best
+            out[f"operator_ns_per_cell_batch_{batch}{when}"] = 1e9 * best / (batch * cells)
+    out["flowing_at"] = flowing_at
     return out
 
 

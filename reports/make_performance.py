@@ -315,10 +315,14 @@ def backends_section(doc):
                 "reciprocal square roots).", ""]
     if "breakdown" in doc:
         b = doc["breakdown"]
+        at_rest = ("" if "operator_ns_per_cell_batch_64_at_rest" not in b else
+                   f" at t = {b['flowing_at']:g}, most of the layer moving ({b['operator_ns_per_cell_batch_64_at_rest']:.0f} "
+                   f"and {b['operator_ns_per_cell_batch_1_at_rest']:.0f} ns on the layer as it starts, every cell at "
+                   "rest and every face through the resting-face rule)")
         out += [f"The compiled operator alone costs {b['operator_ns_per_cell_batch_64']:.0f} ns per cell in a batch "
                 f"of 64 and {b['operator_ns_per_cell_batch_1']:.0f} ns for one scene (CPU, through the stepper's "
-                "Python entry); a step evaluates it twice. Its layout: a workspace passed in (no allocation per "
-                "call), the kernels as generated loops over a row with the switch choice outside the loop "
+                f"Python entry){at_rest}; a step evaluates it twice. Its layout: a workspace passed in (no "
+                "allocation per call), the kernels as generated loops over a row with the switch choice outside the loop "
                 "(`<kernel>_loop`, which the compiler packs into SIMD lanes: `face_state` runs at the divider's "
                 "throughput), the periodic ends peeled, the central fluxes branch-free, the resting-face rules a "
                 "fix-up pass, the speed maximum a pass of its own in eight running maxima that pipeline (a "
@@ -327,9 +331,15 @@ def backends_section(doc):
                 "moving fraction and rest test run just before its next step's size and stages, so that its "
                 "arrays stay in cache between the two operator calls of a step (the controller's order of rest, "
                 "full buffers and hand-back is decided after the loop); in a batch this took a cell-step from "
-                "0.042 to 0.037 µs (A/B in two checkouts, least of repeats). What is left per call is about "
-                "1.2 µs of fixed cost (the operator at N = 64, 256 and 1024: 32, 15 and 11.5 ns per cell), most "
-                "of it the reference counts of the ~70 row views a call makes.",
+                "0.042 to 0.037 µs (A/B in two checkouts, least of repeats). A batch's scenes then still streamed "
+                "their own rows from the shared cache (L3) at every step: 13 rows of grid coefficients each and the "
+                "stage tendencies (5 rows), ~5–8 ns per cell-step more than one scene. The grid's rows are now "
+                "pooled, each distinct row once (`numba_kt.grid_pool`: a batch differing in ω shares 10 of its 13), "
+                "and the stage tendencies are one set of rows every scene reuses; the batch's compiled interval "
+                "went from 30–35 to 25–29 ns per cell-step, within 1–2 ns of one scene's (A/B, alternating "
+                "processes, the same host phase). What is left per call is about 1.2 µs of fixed cost (the "
+                "operator at N = 64, 256 and 1024: 32, 15 and 11.5 ns per cell), most of it the reference counts "
+                "of the ~70 row views a call makes.",
                 ""]
     s = doc["startup"]
     out += [f"Start-up, from `import regolith_ref` to the end of a tiny run (N = 64, t = 0.05) in a fresh "
