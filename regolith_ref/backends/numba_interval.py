@@ -19,9 +19,14 @@ state and tendencies do not change, so they are what NumPy would compute for the
   step reaches an output time or the work budget (the controller interpolates its snapshots,
   sheds, halts); the step's start is in the ``prev`` buffers;
 - ``HANDED_BACK``: nothing of this step done, when it would refuse (a non-finite speed, a step
-  size at round-off): the controller takes the step itself, and refuses with its own message.
+  size at round-off, a source draining a cell): the controller takes the step itself, and
+  refuses with its own message.
+
+A ``source`` callback is Python: the loop calls it (``source_row``, in object mode) where the
+NumPy stepper does, once per scene at each operator evaluation, at the same times.
 """
 
+import numba
 import numpy as np
 
 from regolith_ref._generated.kernels_numba import _maximum, compiled
@@ -31,6 +36,30 @@ from regolith_ref.backends.numba_kt import row_stage, row_tendencies, tendencies
 
 BETWEEN, ADVANCED, HANDED_BACK = 0, 1, 2
 PW_BLOCKSIZE = 128  # numpy's pairwise summation: blocks of at most this many, eight accumulators
+# The stepper whose ``source`` callback the running loop calls (``NumbaStepper.between_observations``
+# sets it around the call): the compiled loop reaches it through ``source_row``, in object mode.
+RUNNING = []
+
+
+def source_row(b, t, out):
+    """Python, called from the compiled loop: the running stepper's ``source(nu, t)`` of scene b
+    (``Stepper._source_terms``, its checks) into ``out[:, b]``, each term as ``Stepper.operator``
+    makes it (``numpy.asarray(x, float)`` to the row's shape)."""
+    stepper = RUNNING[-1]
+    terms = stepper._source_terms(stepper.grid.nu, t, slice(b, b + 1))
+    if len(terms) != out.shape[0]:
+        raise ValueError(f"source(nu, t) must return as many terms at every call ({out.shape[0]} at the first, "
+                         f"{len(terms)} at t = {t:.6g})")
+    for k, x in enumerate(terms):
+        out[k, b] = np.asarray(x, float).reshape(out.shape[2])
+
+
+@compiled
+def _sourced(b, t, source):
+    """The source terms of scene b at time t into ``source`` (k, B, N), where there is a source."""
+    if source.shape[1] > 0:
+        with numba.objmode():
+            source_row(b, t, source)
 
 
 @compiled
@@ -111,11 +140,13 @@ def at_rest(q1, m, L1, R, friction, q1_tol):
 
 
 @compiled
-def _stages(b, tau, weights, variant, q1, m, q3, source, grid, numerics, q1_tol, tend, work, stage_speed, scratch):
+def _stages(b, t, tau, weights, stage_times, variant, q1, m, q3, source, grid, numerics, q1_tol, tend, work,
+            stage_speed, scratch):
     """``Stepper._stages`` of the scene ``b``: every SSP stage into ``work`` = (q₁, m, q₃, the
     stage tendencies), the stage tendencies one set of rows (6, N) that every scene reuses (only
-    the stages of one scene need them at a time); the largest later-stage speed into
-    ``stage_speed``."""
+    the stages of one scene need them at a time), a stage's source at t + τ × its
+    ``stage_times``; the largest later-stage speed into ``stage_speed``. Returns whether a
+    source drained a cell (q₁ < 0 after a stage: ``Stepper._refuse_drained`` refuses the step)."""
     w_q1, w_m, w_q3, w_tend = work
     mixture = q3.shape[0] > 0
     species = 5 if mixture else 0
@@ -126,32 +157,40 @@ def _stages(b, tau, weights, variant, q1, m, q3, source, grid, numerics, q1_tol,
             c_q1, c_m, c_q3 = q1, m, q3
         else:
             L1, R, friction, L3 = w_tend[0], w_tend[1], w_tend[2], w_tend[species]
+            _sourced(b, t[b] + tau[b] * stage_times[i], source)
             speed = row_tendencies(variant, b, w_q1, w_m, w_q3, source, grid, numerics, L1, R, friction, w_tend[3],
                                    w_tend[4], L3, scratch)
             stage_speed[b] = _maximum(stage_speed[b], speed)
             c_q1, c_m, c_q3 = w_q1, w_m, w_q3
         row_stage(weights[i], b, q1, m, q3, c_q1, c_m, c_q3, L1, R, friction, L3, tau, q1_tol, w_q1, w_m, w_q3)
+        if source.shape[1] > 0:
+            for j in range(q1.shape[1]):
+                if w_q1[b, j] < 0.0:
+                    return True
+    return False
 
 
 @compiled
 def between_observations(weights, variant_of, grid, numerics, plan, state, counters, tend, speed, work,
-                         prev, shedding, nu, ledger, history, scratch):
+                         prev, shedding, nu, ledger, history, source, scratch):
     """Steps of the active scenes until the controller must look (the module's codes); returns
     (code, whole steps taken). ``plan`` = (cfl, t_end, the next output time, max_steps, the
-    collapse guard's length, the positivity bound (τa ≤ it)); ``state`` = (q₁, m, q₃, t, active)
+    collapse guard's length, the positivity bound (τa ≤ it), each stage's time offset in units of
+    τ (``timestepping.stage_time``)); ``state`` = (q₁, m, q₃, t, active)
     and ``counters`` = (steps, rejected, over_budget) are the controller's, updated in place;
     ``tend``, ``speed``: the tendencies at the state, kept current; ``work``: the stages'
     (``_stages``); ``prev`` = (q₁, m, q₃, t) at the start of an ``ADVANCED`` step; ``ledger`` =
     (row, (t, ν, mass, ū₂, small)), count) and ``history`` = (t, moving fraction, count, the
-    current moving fractions) buffers; ``scratch``: the operator's workspace (``numba_kt.workspace``)."""
-    cfl, t_end, next_time, max_steps, collapse_steps, limit = plan
+    current moving fractions) buffers; ``source``: the buffer (k, B, N) of a ``source`` callback's
+    terms (``source_row``; zero rows without one); ``scratch``: the operator's workspace
+    (``numba_kt.workspace``)."""
+    cfl, t_end, next_time, max_steps, collapse_steps, limit, stage_times = plan
     q1, m, q3, t, active = state
     steps, rejected, over_budget = counters
     prev_q1, prev_m, prev_q3, prev_t = prev
     ledger_row, ledger_values, ledger_count = ledger
     history_t, history_moving, history_count, moving = history
     q1_tol, dnu = grid[3], numerics[0]
-    source = np.empty((0, 0, 0))
     B, n = q1.shape
     mixture = q3.shape[0] > 0
     rows = np.nonzero(active)[0]
@@ -185,8 +224,10 @@ def between_observations(weights, variant_of, grid, numerics, plan, state, count
             tau[b] = step_size(cfl[b], dnu, speed[b], t_end[b] - t[b])
             redo[b] = 0
             while True:
-                _stages(b, tau, weights, variant_of[b], q1, m, q3, source, grid, numerics, q1_tol, tend, work, stage_speed,
-                        scratch)
+                if _stages(b, t, tau, weights, stage_times, variant_of[b], q1, m, q3, source, grid, numerics, q1_tol,
+                           tend, work, stage_speed, scratch):
+                    lost = True  # drained: the controller takes the step and refuses it
+                    break
                 if stage_kept(tau[b], stage_speed[b], limit):
                     break
                 if step_lost(stage_speed[b], tau[b], t[b]):
@@ -244,6 +285,7 @@ def _shed(b, row, variant, q1, m, q3, source, grid, numerics, tend, speed, scrat
           ledger_values, ledger_count):
     """``Stepper.shed`` of row ``b`` after a step: its tendencies; where it sheds (the cells that
     lost contact, ψ ≥ 0 with q₁ > 0, into the ledger), its tendencies again after."""
+    _sourced(b, t, source)
     tendencies(variant, row, q1, m, q3, source, grid, numerics, tend, speed, scratch)
     if not shedding:
         return
@@ -263,4 +305,5 @@ def _shed(b, row, variant, q1, m, q3, source, grid, numerics, tend, speed, scrat
                 q3[b, j] = 0.0
             lost = True
     if lost:
+        _sourced(b, t, source)
         tendencies(variant, row, q1, m, q3, source, grid, numerics, tend, speed, scratch)

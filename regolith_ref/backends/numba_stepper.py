@@ -1,9 +1,10 @@
 """The compiled backend's stepper: ``stepper.Stepper`` with its operator and stages in Numba
 (``numba_kt``), on the same ``State``.
 
-What the NumPy stepper does per step in Python (Δt, the step's rejection and redo, shedding and
-its ledger, the source callback) it still does here, through the base class; the operator and the
-stage update, the work per cell, are compiled. The kernels of a scene are the generated ones
+Between two observations every step runs compiled (``numba_interval``: Δt, the step's rejection
+and redo, shedding and its ledger, the history; a source callback called from there); the steps
+the controller takes itself (the one reaching an observation, one handed back) go through the
+base class, with the operator and the stage update compiled. The kernels of a scene are the generated ones
 specialised to its physics switches (``kernels_numba.SPECIALISED``), row by row, so that a batch
 mixing switches still runs each row's own: Coriolis off or ω = 0, curvature off, pressure off each
 drop their terms' operations.
@@ -75,6 +76,7 @@ class NumbaStepper(Stepper):
         if self.source is not None:
             parts = zip(*(self._source_terms(grid.nu, float(tb), rows) for tb in t))
             source = np.ascontiguousarray(np.stack([np.asarray(x, float).reshape(q1.shape) for x in parts]))
+            self._source_terms_count = source.shape[0]
         mixture = q3 is not None
         out = np.empty((6 if mixture else 5,) + q1.shape)
         speed = np.empty(q1.shape[0])
@@ -117,12 +119,11 @@ class NumbaStepper(Stepper):
         return ssp_stages(self.weights, start, tend, tau, operator, stage)
 
     def between_observations(self, state, tend, active, plan, counters):
-        """The steps up to the next observation, compiled (``numba_interval``): an ``Interval``, or
-        None with a ``source`` (a Python callback, called per stage: those steps stay in Python).
+        """The steps up to the next observation, compiled (``numba_interval``): an ``Interval``.
         ``plan`` = (t_end, the next output time, max_steps, the collapse guard's length) and
-        ``counters`` = (steps, rejected, over_budget) per scene, the latter updated in place."""
-        if self.source is not None:
-            return None
+        ``counters`` = (steps, rejected, over_budget) per scene, the latter updated in place. A
+        ``source`` callback is called from the loop (``numba_interval.source_row``) into a buffer
+        of as many terms as its last call here returned."""
         B, N = state.q1.shape
         mixture = state.q3 is not None
         for name in ("q1", "m", "q3", "t"):  # the compiled loop updates the state's own arrays
@@ -141,14 +142,20 @@ class NumbaStepper(Stepper):
         moving = state.moving_fraction()
         counts = np.zeros(2, np.int64)
         q3 = state.q3 if mixture else EMPTY
-        code, taken = numba_interval.between_observations(
-            self.weights_array, self.variant_of, grid_arrays, numerics,
-            (self.cfl, t_end, next_time, max_steps, collapse_steps, positivity_bound(self.grid.dnu)),
-            (state.q1, state.m, q3, state.t, active), counters, work["tend"], work["speed"],
-            (work["q1"], work["m"], work["q3"], work["stage_tend"]),
-            (work["prev_q1"], work["prev_m"], work["prev_q3"], work["prev_t"]), self.shedding, self.grid.nu,
-            (work["ledger_row"], work["ledger_values"], counts[0:1]), (work["history_t"], work["history_moving"],
-                                                                      counts[1:2], moving), self.operator_work)
+        source = EMPTY3 if self.source is None else np.zeros((self._source_terms_count, B, N))
+        stage_times = np.array([stage_time(self.weights, i) for i in range(len(self.weights))])
+        numba_interval.RUNNING.append(self)
+        try:
+            code, taken = numba_interval.between_observations(
+                self.weights_array, self.variant_of, grid_arrays, numerics,
+                (self.cfl, t_end, next_time, max_steps, collapse_steps, positivity_bound(self.grid.dnu), stage_times),
+                (state.q1, state.m, q3, state.t, active), counters, work["tend"], work["speed"],
+                (work["q1"], work["m"], work["q3"], work["stage_tend"]),
+                (work["prev_q1"], work["prev_m"], work["prev_q3"], work["prev_t"]), self.shedding, self.grid.nu,
+                (work["ledger_row"], work["ledger_values"], counts[0:1]),
+                (work["history_t"], work["history_moving"], counts[1:2], moving), source, self.operator_work)
+        finally:
+            numba_interval.RUNNING.pop()
         out = work["tend"]
         tend = Tendencies(L1=out[0], R=out[1], friction=out[2], speed=work["speed"][:, None], u=out[3], psi=out[4],
                           L3=out[5] if mixture else None)

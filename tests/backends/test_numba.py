@@ -80,12 +80,15 @@ def test_a_batch_mixing_physics_switches_and_mixtures_gives_the_numpy_results():
 
 
 def test_manufactured_sources_give_the_numpy_results():
-    """A source callback (s₁, s₂) of the manufactured solution, and (s₁, s₂, s₃) with a mixture."""
+    """A source callback (s₁, s₂) of the manufactured solution (SSP-RK2 and RK3, whose stages
+    evaluate it at other times), and (s₁, s₂, s₃) with a mixture."""
     from regolith_ref.conformance.manufactured import exact, residual_source
 
     scene = Scene(mu_e=0.4, omega=0.34, delta_deg=4.0, epsilon=0.004, t_end=0.3, cfl=0.3, cells=64, limiter="none")
     x = (np.arange(64) + 0.5) * 2 * math.pi / 64
     _assert_same(scene, source=residual_source(scene), initial_state=exact(scene, x, 0.0))
+    rk3 = scene.replace(integrator="ssp-rk3", output_times=(0.1, 0.2))  # stage times ≠ 1, observations inside
+    _assert_same(rk3, source=residual_source(rk3), initial_state=exact(rk3, x, 0.0))
     mix = scene.replace(mixture=_small(ROOT / "scenes" / "fig19.toml").mixture)
     _assert_same(mix, source=lambda nu, t: (0.0 * nu, 0.0 * nu, 1e-3 * np.cos(nu) ** 2),
                  initial_state=(*exact(scene, x, 0.0), 0.5 + 0.0 * x))
@@ -256,3 +259,43 @@ def test_the_grid_pool_gives_back_every_row_of_every_scene_and_shares_the_equal_
         shared = {name: len(set(index[k, :4])) for k, name in enumerate(names)}
         assert shared["inv_sqrt_g"] == shared["g_face"] == 1 and shared["sqrt_g_b1"] == shared["sqrt_g_b2"] == 4
         assert index[names.index("inv_sqrt_g"), 4] != index[names.index("inv_sqrt_g"), 0]
+
+
+def test_a_source_runs_inside_the_compiled_interval_and_its_steps_are_not_taken_in_python(monkeypatch):
+    """A source callback no longer sends the steps back to Python: the loop between observations
+    calls it (``numba_interval.source_row``, once per scene and operator evaluation), and the
+    stepper's Python operator runs only for the steps the controller takes itself (a handful per
+    observation), not for each of the run's steps."""
+    from regolith_ref.backends import numba_interval
+    from regolith_ref.backends.numba_stepper import NumbaStepper
+
+    calls = {"source_row": 0, "operator": 0}
+    source_row, operator = numba_interval.source_row, NumbaStepper.operator
+
+    def counted_row(*args):
+        calls["source_row"] += 1
+        return source_row(*args)
+
+    def counted_operator(self, *args):
+        calls["operator"] += 1
+        return operator(self, *args)
+
+    monkeypatch.setattr(numba_interval, "source_row", counted_row)
+    monkeypatch.setattr(NumbaStepper, "operator", counted_operator)
+    scene = FIG11A.replace(backend="numba", output_times=(2.0,), t_end=6.0)
+    result = solve(scene, source=lambda nu, t: (1e-3 * np.cos(nu) ** 2, 0.0 * nu))
+    steps = result.summary["steps"]
+    assert steps > 50 and calls["source_row"] >= 2 * (steps - 4) and calls["operator"] <= 12
+
+
+def test_a_source_draining_a_cell_is_refused_by_the_compiled_loop_with_the_numpy_message():
+    """The loop hands the drained step back: the controller takes it and refuses it, as NumPy does."""
+    def drain(nu, t):
+        return np.where(np.abs(nu - np.pi) < 0.5, -50.0, 0.0), 0 * nu
+
+    messages = []
+    for backend in ("numpy", "numba"):
+        with pytest.raises(ValueError, match=r"source: in scene 0 .* drains more mass than the cell") as refused:
+            solve(FIG11A.replace(backend=backend, t_end=1.0), source=drain)
+        messages.append(str(refused.value))
+    assert messages[0] == messages[1]
