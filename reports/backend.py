@@ -30,9 +30,11 @@ def started():
     return time.perf_counter(), time.process_time()
 
 
-def regenerated(since, backend):
+def regenerated(since, backend=None):
     """The header line: the report's regeneration time since ``since`` (``started()``), wall and CPU
-    (on a shared machine the wall time also counts the neighbours)."""
+    (on a shared machine the wall time also counts the neighbours), and the backend it ran on
+    (None: a report that runs no scene)."""
     wall, cpu = time.perf_counter() - since[0], time.process_time() - since[1]
-    return (f"_Regenerated in {wall:.0f} s wall, {cpu:.0f} s CPU (one process), on the {backend} backend "
-            "(the NumPy reference's results bit for bit, tests/backends/)._")
+    on = "" if backend is None else ", on the NumPy reference" if backend == "numpy" else (
+        f", on the {backend} backend (the NumPy reference's results bit for bit, tests/backends/)")
+    return f"_Regenerated in {wall:.0f} s wall, {cpu:.0f} s CPU (one process){on}._"

@@ -11,6 +11,7 @@ tests/verification/test_bodies.py). This script only formats them.
 
 import pathlib
 
+from reports import backend as backends
 from verification.bodies import CATALOGUE, place
 
 PATH = pathlib.Path(__file__).resolve().parent / "bodies.md"
@@ -123,7 +124,9 @@ def render():
 
 
 def main():
-    PATH.write_text(render())
+    started = backends.started()
+    text = render().split("\n", 1)
+    PATH.write_text(f"{text[0]}\n{backends.regenerated(started)}\n\n{text[1]}")
     print(PATH)
 
 

@@ -1,6 +1,9 @@
 """Regenerate reports/equipotential.md: figure 10 as a convergence study, the lake at rest, ω_th.
 
-    python -m reports.make_equipotential [--quick]
+    python -m reports.make_equipotential [--quick] [--backend numpy|numba]
+
+(the compiled backend by default where Numba is installed: the same results bit for bit; the
+header says how long it took)
 
 1. Figure 10 (δ = φ = 0.1°, uniform H = 1, ω = 0.34 and 0.76): L1 distance of H at t_end to the
    equal-area equipotential (4.4) against N, its observed order, the moving fraction left at t_end
@@ -24,6 +27,7 @@ import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 from regolith_ref import Body, Scene, solve  # noqa: E402
+from reports import backend as backends  # noqa: E402
 from regolith_ref.analysis.equipotential import equipotential
 from regolith_ref._generated import statics  # noqa: E402
 from regolith_ref.analysis.settling import settling_time  # noqa: E402
@@ -40,14 +44,14 @@ def settled(r, level):
     return settling_time(r.history["history_t"], r.history["history_moving_fraction"], level)
 
 
-def fig10_rows(sizes, t_end):
+def fig10_rows(sizes, t_end, backend):
     rows = []
     for omega in (0.34, 0.76):
         for cells in sizes:
             scene = Scene(omega=omega, delta_deg=0.1, cells=cells, t_end=t_end,
                           output_times=tuple(np.arange(1.0, t_end, 1.0)))
             cpu = time.process_time()
-            r = solve(scene)
+            r = solve(scene.replace(backend=backend))
             rows.append((omega, cells, l1(r.H[-1], equipotential(scene).H), r.summary["moving_fraction"],
                          settled(r, 1e-2), settled(r, 1e-3), r.summary["stopped"], time.process_time() - cpu))
             print("fig10", rows[-1], file=sys.stderr)
@@ -67,17 +71,17 @@ def _rates(rows):
     return rates
 
 
-def delta_rows(cells, t_end):
+def delta_rows(cells, t_end, backend):
     rows = []
     for delta in (1.0, 0.3, 0.1, 0.03, 0.01):
         scene = Scene(omega=0.34, delta_deg=delta, cells=cells, t_end=t_end)
-        r = solve(scene)
+        r = solve(scene.replace(backend=backend))
         rows.append((delta, l1(r.H[-1], equipotential(scene).H), r.summary["moving_fraction"]))
         print("delta", rows[-1], file=sys.stderr)
     return rows
 
 
-def phi_rows(cells, t_end):
+def phi_rows(cells, t_end, backend):
     """Figure 10 with the internal friction φ above δ = 0.1°: the deposit at t_end against (4.4) and
     against the static balance with k_act and with k_pass."""
     rows = []
@@ -86,21 +90,21 @@ def phi_rows(cells, t_end):
             scene = Scene(omega=omega, delta_deg=0.1, phi_deg=phi, cells=cells, t_end=t_end)
             k_act = statics.earth_pressure_active(math.radians(phi), math.radians(0.1))
             k_pass = statics.earth_pressure_passive(math.radians(phi), math.radians(0.1))
-            r = solve(scene)
+            r = solve(scene.replace(backend=backend))
             rows.append((phi, omega, k_act, k_pass, r.summary["moving_fraction"],
                          *(l1(r.H[-1], equipotential(scene, k=k).H) for k in (None, k_act, k_pass))))
             print("phi", rows[-1], file=sys.stderr)
     return rows
 
 
-def lake_rows(sizes, t_end):
+def lake_rows(sizes, t_end, backend):
     rows = []
     for variables in ("momentum", "velocity", "equilibrium"):
         for cells in sizes:
             scene = Scene(omega=0.34, delta_deg=0.0, cells=cells, t_end=t_end, variables=variables,
                           output_times=(1.0,))
             eq = equipotential(scene)
-            r = solve(scene, initial_state=(eq.h, np.zeros(cells)))
+            r = solve(scene.replace(backend=backend), initial_state=(eq.h, np.zeros(cells)))
             at_1 = int(np.flatnonzero(r.t == 1.0)[0])  # snapshot 0 is the initial state (t = 0)
             rows.append((variables, cells, float(np.max(np.abs(r.u[at_1]))), float(np.max(np.abs(r.u[-1]))),
                          l1(r.H[-1], eq.H)))
@@ -108,12 +112,12 @@ def lake_rows(sizes, t_end):
     return rows
 
 
-def omega_th_rows(cells, t_end):
+def omega_th_rows(cells, t_end, backend):
     body = Body(0.4)
     rows = []
     for pressure in (False, True):
         scene = Scene(omega=body.omega_th, delta_deg=0.0, cells=cells, t_end=t_end, pressure=pressure)
-        r = solve(scene)
+        r = solve(scene.replace(backend=backend))
         rows.append((pressure, float(np.max(np.abs(r.u[-1]))), float(np.max(np.abs(r.H[-1] - 1.0))),
                      r.summary["t_final"]))
     return rows
@@ -122,15 +126,19 @@ def omega_th_rows(cells, t_end):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
+    backends.add_argument(parser)
     args = parser.parse_args(argv)
+    started = backends.started()
+    backends.warm(args.backend)
+    backend = args.backend
     sizes = (128, 256) if args.quick else (256, 512, 1024, 2048, 4096)
     t_end = 50.0 if args.quick else 200.0
-    f10 = fig10_rows(sizes, t_end)
-    dl = delta_rows(128 if args.quick else 512, t_end)
-    ph = phi_rows(128 if args.quick else 512, t_end)
-    lake = lake_rows((64, 128) if args.quick else (128, 256, 512, 1024), 20.0 if args.quick else 100.0)
-    th = omega_th_rows(256, 20.0)
-    out = ["_Generated by `python -m reports.make_equipotential` — do not edit by hand._", "",
+    f10 = fig10_rows(sizes, t_end, backend)
+    dl = delta_rows(128 if args.quick else 512, t_end, backend)
+    ph = phi_rows(128 if args.quick else 512, t_end, backend)
+    lake = lake_rows((64, 128) if args.quick else (128, 256, 512, 1024), 20.0 if args.quick else 100.0, backend)
+    th = omega_th_rows(256, 20.0, backend)
+    out = ["_Generated by `python -m reports.make_equipotential` — do not edit by hand._", "", "",
            "# The equipotential (4.4), the lake at rest and ω_th", "",
            f"## Figure 10 against N (δ = φ = 0.1°, t_end = {t_end:g})", "",
            "| ω | N | L1(H − H_eq)/ΣH_eq | order | moving fraction at t_end | moving < 1 % from t = | "
@@ -186,6 +194,7 @@ def main(argv=None):
             "leading-order model) the layer is then exactly at rest: the run stops at t = 0 "
             "(tests/solver/test_balanced.py). With the pressure on, a uniform H is not an equilibrium at O(ε) "
             "(ψ = √g b₁ varies along the body), so the layer moves at O(ε) — the paper's statement is leading order.", ""]
+    out[1] = backends.regenerated(started, backend)
     path = ROOT / "reports" / "equipotential.md"
     tmp = path.with_suffix(".tmp")
     tmp.write_text("\n".join(out) + "\n")

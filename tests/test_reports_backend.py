@@ -3,6 +3,7 @@ results are the NumPy reference's bit for bit (tests/backends/), and the header 
 with the regeneration time."""
 
 import argparse
+import pathlib
 import re
 
 from regolith_ref import backends
@@ -25,4 +26,24 @@ def test_the_header_line_states_the_wall_and_cpu_time_and_the_backend(monkeypatc
     clock.update(wall=75.4, cpu=40.6)
     line = backend.regenerated(since, "numba")
     assert re.fullmatch(r"_Regenerated in 65 s wall, 39 s CPU \(one process\), on the numba backend \(.*\)\._", line), line
-    assert "numpy backend" in backend.regenerated(since, "numpy")
+    assert backend.regenerated(since, "numpy") == "_Regenerated in 65 s wall, 39 s CPU (one process), on the NumPy reference._"
+    assert backend.regenerated(since) == "_Regenerated in 65 s wall, 39 s CPU (one process)._"  # no scene run
+
+
+# Reports without the line, and why: errata.md is written by hand; the mutation study's table times each
+# mutant (a full run is hours); derivation.md is printed by the build; pyclaw_stoker.md is a section of
+# performance.md's benchmark run.
+WITHOUT = {"mutation.md", "derivation.md", "pyclaw_stoker.md", "errata.md"}
+
+
+def test_every_generated_report_says_how_long_it_took_to_regenerate():
+    """The header of each report a script writes (reports/make_*.py) has its regeneration time in its first lines."""
+    root = pathlib.Path(__file__).resolve().parent.parent / "reports"
+    checked = []
+    for path in sorted(root.glob("*.md")):
+        if path.name in WITHOUT:
+            continue
+        head = path.read_text().splitlines()[:6]
+        assert any(line.startswith("_Regenerated in ") for line in head), (path.name, head)
+        checked.append(path.name)
+    assert {"paper.md", "convergence.md", "dem.md", "equipotential.md", "extremes.md", "bodies.md"} <= set(checked)
