@@ -26,6 +26,8 @@ A ``source`` callback is Python: the loop calls it (``source_row``, in object mo
 NumPy stepper does, once per scene at each operator evaluation, at the same times.
 """
 
+import threading
+
 import numba
 import numpy as np
 
@@ -36,16 +38,22 @@ from regolith_ref.backends.numba_kt import row_stage, row_tendencies, tendencies
 
 BETWEEN, ADVANCED, HANDED_BACK = 0, 1, 2
 PW_BLOCKSIZE = 128  # numpy's pairwise summation: blocks of at most this many, eight accumulators
-# The stepper whose ``source`` callback the running loop calls (``NumbaStepper.between_observations``
-# sets it around the call): the compiled loop reaches it through ``source_row``, in object mode.
-RUNNING = []
+# Per thread, the steppers whose loop is running, innermost last (``NumbaStepper.between_observations``
+# pushes itself around the call): ``source_row``, called from the loop in object mode, reaches the
+# source of the one that called it.
+_RUNNING = threading.local()
+
+
+def running():
+    """This thread's running steppers (a list, innermost last)."""
+    return _RUNNING.__dict__.setdefault("steppers", [])
 
 
 def source_row(b, t, out):
     """Python, called from the compiled loop: the running stepper's ``source(nu, t)`` of scene b
     (``Stepper._source_terms``, its checks) into ``out[:, b]``, each term as ``Stepper.operator``
     makes it (``numpy.asarray(x, float)`` to the row's shape)."""
-    stepper = RUNNING[-1]
+    stepper = running()[-1]
     terms = stepper._source_terms(stepper.grid.nu, t, slice(b, b + 1))
     if len(terms) != out.shape[0]:
         raise ValueError(f"source(nu, t) must return as many terms at every call ({out.shape[0]} at the first, "

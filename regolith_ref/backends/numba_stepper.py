@@ -144,7 +144,7 @@ class NumbaStepper(Stepper):
         q3 = state.q3 if mixture else EMPTY
         source = EMPTY3 if self.source is None else np.zeros((self._source_terms_count, B, N))
         stage_times = np.array([stage_time(self.weights, i) for i in range(len(self.weights))])
-        numba_interval.RUNNING.append(self)
+        numba_interval.running().append(self)
         try:
             code, taken = numba_interval.between_observations(
                 self.weights_array, self.variant_of, grid_arrays, numerics,
@@ -155,7 +155,7 @@ class NumbaStepper(Stepper):
                 (work["ledger_row"], work["ledger_values"], counts[0:1]),
                 (work["history_t"], work["history_moving"], counts[1:2], moving), source, self.operator_work)
         finally:
-            numba_interval.RUNNING.pop()
+            numba_interval.running().pop()
         out = work["tend"]
         tend = Tendencies(L1=out[0], R=out[1], friction=out[2], speed=work["speed"][:, None], u=out[3], psi=out[4],
                           L3=out[5] if mixture else None)

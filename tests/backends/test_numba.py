@@ -299,3 +299,25 @@ def test_a_source_draining_a_cell_is_refused_by_the_compiled_loop_with_the_numpy
             solve(FIG11A.replace(backend=backend, t_end=1.0), source=drain)
         messages.append(str(refused.value))
     assert messages[0] == messages[1]
+
+
+def test_two_threads_solving_with_their_own_sources_each_get_their_own():
+    """The loop reaches a source through its thread's running stepper: two sourced solves in two
+    threads at once each give the result of their own source (the NumPy backend's, bit for bit)."""
+    import threading
+
+    scenes = [FIG11A.replace(t_end=1.0, backend=b) for b in ("numpy", "numba")]
+    sources = [lambda nu, t: (1e-3 * np.cos(nu) ** 2, 0.0 * nu), lambda nu, t: (2e-3 * np.sin(nu) ** 2, 0.0 * nu)]
+    expected = [solve(scenes[0], source=s).q1 for s in sources]
+    got = [None, None]
+
+    def run(k):
+        got[k] = solve(scenes[1], source=sources[k]).q1
+
+    threads = [threading.Thread(target=run, args=(k,)) for k in range(2)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert not np.array_equal(expected[0], expected[1])
+    assert all(np.array_equal(g, e) for g, e in zip(got, expected))
