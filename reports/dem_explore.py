@@ -31,7 +31,7 @@ def score(label, panel, a, t_end, table):
     scene = M.calibrated_scene(SCENES[panel], a, table, t_end=t_end)
     result = run(scene)
     arrays, s = result.arrays(), result.summary
-    H_c, sc, _ = M.continuum(scene, float(arrays["t"][-1]))
+    H_c, sc, _, _ = M.continuum(scene, float(arrays["t"][-1]))
     lengths = mapping.bin_lengths(scene.mu_e, a, M.BINS)
     axis = "major" if abs(math.cos(float(sc["nu_H_max"]))) > abs(math.sin(float(sc["nu_H_max"]))) else "minor"
     l1, l1_0 = (mapping.l1_distance(H, H_c, lengths) for H in (arrays["H"][-1], arrays["H"][0]))
