@@ -256,7 +256,8 @@ def _update(out, parts, repeats):
     for part in parts:
         load = os.getloadavg()[0]
         if part == "rows":  # the table it replaces is kept: a target met in one run may be missed in the next
-            doc.setdefault("rows_earlier", []).append({"rows": doc["rows"], **doc.get("rows_load", {"repeats": doc["repeats"]})})
+            earlier = doc.get("rows_load", {"load_average": doc["machine"]["load_average"], "repeats": doc["repeats"]})
+            doc.setdefault("rows_earlier", []).append({"rows": doc["rows"], **earlier})
             doc["rows"] = rows(doc["cells"], repeats)
             doc["rows_load"] = {"load_average": load, "load_average_after": os.getloadavg()[0], "repeats": repeats}
             continue
