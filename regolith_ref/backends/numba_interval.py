@@ -56,7 +56,7 @@ def source_row(b, t, out):
     stepper = running()[-1]
     terms = stepper._source_terms(stepper.grid.nu, t, slice(b, b + 1))
     if len(terms) != out.shape[0]:
-        raise ValueError(f"source(nu, t) must return as many terms at every call ({out.shape[0]} at the first, "
+        raise ValueError(f"source(nu, t) must return as many terms at every call ({out.shape[0]} before, "
                          f"{len(terms)} at t = {t:.6g})")
     for k, x in enumerate(terms):
         out[k, b] = np.asarray(x, float).reshape(out.shape[2])

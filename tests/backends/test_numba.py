@@ -321,3 +321,16 @@ def test_two_threads_solving_with_their_own_sources_each_get_their_own():
         thread.join()
     assert not np.array_equal(expected[0], expected[1])
     assert all(np.array_equal(g, e) for g, e in zip(got, expected))
+
+
+def test_a_source_that_changes_its_number_of_terms_is_refused_from_the_loop():
+    """The loop's buffer holds as many terms as the source gave before; a call returning another
+    count is refused with one line (a mixture scene may return (s1, s2) or (s1, s2, s3), not both)."""
+    mix = FIG11A.replace(mixture=_small(ROOT / "scenes" / "fig19.toml").mixture, backend="numba", t_end=1.0)
+
+    def flip(nu, t):
+        return (0.0 * nu, 0.0 * nu) if t == 0.0 else (0.0 * nu, 0.0 * nu, 0.0 * nu)
+
+    with pytest.raises(ValueError, match=r"source\(nu, t\) must return as many terms at every call \(2 before, 3 at t = "):
+        solve(mix, source=flip)
+    assert solve(mix, source=lambda nu, t: (0.0 * nu, 0.0 * nu, 0.0 * nu)).summary["steps"] > 0  # the twin
