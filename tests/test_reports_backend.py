@@ -30,9 +30,9 @@ def test_the_header_line_states_the_wall_and_cpu_time_and_the_backend(monkeypatc
     assert backend.regenerated(since) == "_Regenerated in 65 s wall, 39 s CPU (one process)._"  # no scene run
 
 
-# Reports without the line, and why: errata.md is written by hand; the mutation study's table times each
-# mutant (a full run is hours); derivation.md is printed by the build; pyclaw_stoker.md is a section of
-# performance.md's benchmark run.
+# Reports without the line, and why: errata.md is written by hand; mutation.md gives its suite time in its
+# score line and each mutant's in its table (a full run is hours, its outcomes kept and resumed);
+# derivation.md is printed by the build; pyclaw_stoker.md is a section of performance.md's benchmark run.
 WITHOUT = {"mutation.md", "derivation.md", "pyclaw_stoker.md", "errata.md"}
 
 
