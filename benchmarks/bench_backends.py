@@ -58,20 +58,29 @@ def cell_step(cells, batch, repeats, t_end=2.0, **changes):
     """Per backend: µs per cell-step (CPU, the least of ``repeats`` runs, the backends interleaved;
     and the most, since this host's speed changes by half again for seconds at a time) and the
     steps of the first scene."""
-    cases = {backend: _scenes(backend, cells, batch, t_end, **changes) for backend in BACKENDS}
-    for scenes in cases.values():
-        solve(scenes[0].replace(t_end=t_end / 20))  # imports, caches, compiled kernels
-    best, worst, steps = {b: np.inf for b in BACKENDS}, {b: 0.0 for b in BACKENDS}, {}
+    return cell_steps(cells, batch, repeats, {"": changes}, t_end)[""]
+
+
+def cell_steps(cells, batch, repeats, cases, t_end=2.0):
+    """``cell_step`` of each of ``cases`` (name → scene changes), every case and backend
+    interleaved in each round of repeats, so that all of them sample the host's same phases and
+    their ratios are not the phases'."""
+    scenes = {(name, backend): _scenes(backend, cells, batch, t_end, **changes)
+              for name, changes in cases.items() for backend in BACKENDS}
+    for batch_scenes in scenes.values():
+        solve(batch_scenes[0].replace(t_end=t_end / 20))  # imports, caches, compiled kernels
+    best, worst, steps = {k: np.inf for k in scenes}, {k: 0.0 for k in scenes}, {}
     for _ in range(repeats):
-        for backend, scenes in cases.items():
+        for key, batch_scenes in scenes.items():
             cpu = time.process_time()
-            results = solve(scenes)
+            results = solve(batch_scenes)
             cpu = time.process_time() - cpu
-            best[backend], worst[backend] = min(best[backend], cpu), max(worst[backend], cpu)
-            steps[backend] = (sum(r.summary["steps"] for r in results), int(results[0].summary["steps"]))
-    return {backend: {"us_per_cell_step": 1e6 * best[backend] / (cells * steps[backend][0]), "steps": steps[backend][1],
-                      "us_per_cell_step_most": 1e6 * worst[backend] / (cells * steps[backend][0])}
-            for backend in BACKENDS}
+            best[key], worst[key] = min(best[key], cpu), max(worst[key], cpu)
+            steps[key] = (sum(r.summary["steps"] for r in results), int(results[0].summary["steps"]))
+    return {name: {backend: {"us_per_cell_step": 1e6 * best[name, backend] / (cells * steps[name, backend][0]),
+                             "steps": steps[name, backend][1],
+                             "us_per_cell_step_most": 1e6 * worst[name, backend] / (cells * steps[name, backend][0])}
+                   for backend in BACKENDS} for name in cases}
 
 
 def to_rest(cells, repeats):
@@ -236,7 +245,18 @@ def sweep(repeats):
     return out
 
 
-PARTS = ("rows", "startup", "sweep")
+PARTS = ("rows", "switches", "startup", "sweep")
+
+
+def switches(cells, repeats):
+    """The µs per cell-step of each physics switch (``SWITCHES``), a batch of 16, every case and
+    backend interleaved (``cell_steps``)."""
+    measured = cell_steps(cells, 16, repeats, SWITCHES)
+    out = [{"backend": backend, "case": name, "batch": 16, **measured[name][backend]}
+           for name in SWITCHES for backend in BACKENDS]
+    for row in out:
+        print(row, file=sys.stderr, flush=True)
+    return out
 
 
 def rows(cells, repeats, quick=False):
@@ -260,6 +280,10 @@ def _update(out, parts, repeats):
             doc.setdefault("rows_earlier", []).append({"rows": doc["rows"], **earlier})
             doc["rows"] = rows(doc["cells"], repeats)
             doc["rows_load"] = {"load_average": load, "load_average_after": os.getloadavg()[0], "repeats": repeats}
+            continue
+        if part == "switches":
+            doc["switches"] = switches(doc["cells"], repeats)
+            doc["switches_load"] = {"load_average": load, "load_average_after": os.getloadavg()[0], "repeats": repeats}
             continue
         if part == "startup":
             with tempfile.TemporaryDirectory() as cache:
@@ -295,11 +319,7 @@ def main(argv=None):
                        "load_average": os.getloadavg()[0]},
            "cells": cells, "repeats": repeats, "rows": [], "switches": [], "startup": {}, "sweep": {}}
     doc["rows"] = rows(cells, repeats, args.quick)
-    for name, changes in SWITCHES.items():
-        measured = cell_step(cells, 16, repeats, **changes)
-        for backend in BACKENDS:
-            doc["switches"].append({"backend": backend, "case": name, "batch": 16, **measured[backend]})
-            print(doc["switches"][-1], file=sys.stderr, flush=True)
+    doc["switches"] = switches(cells, repeats)
     doc["to_rest"] = to_rest(cells, 1 if args.quick else 2)
     print(doc["to_rest"], file=sys.stderr, flush=True)
     doc["roofline"] = {**flops_per_cell_step(), "attainable_gflops": attainable(repeats)}

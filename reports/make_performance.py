@@ -351,8 +351,12 @@ def backends_section(doc):
     if doc.get("sweep"):
         out += sweep_paragraph(doc["sweep"])
     base = {r["backend"]: r["us_per_cell_step"] for r in doc["switches"] if r["case"] == "all on"}
-    out += ["Each physics switch, N = 1024, a batch of 16 (µs per cell-step, and the saving against every term on). "
-            "Both backends run kernels specialised to the terms switched off (derivation/codegen/specialise.py: "
+    rerun = doc.get("switches_load")
+    out += ["Each physics switch, N = 1024, a batch of 16 (µs per cell-step, and the saving against every term on; "
+            "every case and backend interleaved in each round of repeats, so the savings compare the same phases of "
+            "the host" + (f"; rerun apart, `--only switches`, {rerun['repeats']} repeats, load average "
+                          f"{rerun['load_average']:.1f} before, {rerun['load_average_after']:.1f} after" if rerun else "")
+            + "). Both backends run kernels specialised to the terms switched off (derivation/codegen/specialise.py: "
             "those terms' coefficients folded to zero and their operations dropped; NumPy picks them per batch, "
             "``Grid.switched_off``, Numba per row). Shedding off changes no kernel (it skips the ψ ≥ 0 check of "
             "each step). A switch also changes the flow, and so Δt and the steps, which the per-cell-step figure "
