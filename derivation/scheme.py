@@ -384,6 +384,12 @@ def moving_mass(q1, m):
     return numpy.where(m != 0.0, q1, 0.0)
 
 
+def drained(q1):
+    """A stage left the cell with negative mass: only a source can (the scheme keeps q₁ ≥ 0 under
+    its CFL bound), and such a step is refused, not clamped."""
+    return q1 < 0.0
+
+
 def lifts_off(psi, q1):
     """A cell sheds: ψ ≥ 0 with q₁ > 0."""
     return (psi >= 0.0) & (q1 > 0.0)

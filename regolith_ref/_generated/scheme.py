@@ -6,7 +6,7 @@ import numpy
 
 from regolith_ref._generated.kernels import big_speed_factor, small_flux
 
-__all__ = ["STRETCHING_TOL", "LEVEL", "EXCESS_MAX", "COLLAPSE", "minmod2", "minmod3", "limited_slope", "face_values", "central_flux", "flux_difference", "momentum_balance", "drift", "moving_difference", "cell_stretching", "face_stretching", "earth_pressure", "wet_part", "pressure_drive", "face_drive", "face_bound", "holds", "face_rule", "resting_flux", "resting_momentum_flux", "level", "level_slope", "balanced_faces", "level_face", "excess_speed", "balanced_source", "small_fraction", "face_fractions", "species", "clamp", "euler_mass", "euler_momentum", "stage_mass", "stage_momentum", "stage_small", "step_size", "finite", "stage_kept", "redo_size", "step_lost", "runs_over", "advanced_time", "moving_mass", "lifts_off", "held"]
+__all__ = ["STRETCHING_TOL", "LEVEL", "EXCESS_MAX", "COLLAPSE", "minmod2", "minmod3", "limited_slope", "face_values", "central_flux", "flux_difference", "momentum_balance", "drift", "moving_difference", "cell_stretching", "face_stretching", "earth_pressure", "wet_part", "pressure_drive", "face_drive", "face_bound", "holds", "face_rule", "resting_flux", "resting_momentum_flux", "level", "level_slope", "balanced_faces", "level_face", "excess_speed", "balanced_source", "small_fraction", "face_fractions", "species", "clamp", "euler_mass", "euler_momentum", "stage_mass", "stage_momentum", "stage_small", "step_size", "finite", "stage_kept", "redo_size", "step_lost", "runs_over", "advanced_time", "moving_mass", "drained", "lifts_off", "held"]
 
 
 STRETCHING_TOL = 0.01
@@ -275,6 +275,12 @@ def advanced_time(t, tau, t_end):
 def moving_mass(q1, m):
     """q₁ of a moving cell (m ≠ 0), 0 of a resting one: summed, the mass that moves."""
     return numpy.where(m != 0.0, q1, 0.0)
+
+
+def drained(q1):
+    """A stage left the cell with negative mass: only a source can (the scheme keeps q₁ ≥ 0 under
+    its CFL bound), and such a step is refused, not clamped."""
+    return q1 < 0.0
 
 
 def lifts_off(psi, q1):

@@ -32,8 +32,8 @@ import numba
 import numpy as np
 
 from regolith_ref._generated.kernels_numba import _maximum, compiled
-from regolith_ref._generated.scheme_numba import (advanced_time, finite, held, lifts_off, moving_mass, redo_size,
-                                                  runs_over, stage_kept, step_lost, step_size)
+from regolith_ref._generated.scheme_numba import (advanced_time, drained, finite, held, lifts_off, moving_mass,
+                                                  redo_size, runs_over, stage_kept, step_lost, step_size)
 from regolith_ref.backends.numba_kt import row_stage, row_tendencies, tendencies
 
 BETWEEN, ADVANCED, HANDED_BACK = 0, 1, 2
@@ -173,7 +173,7 @@ def _stages(b, t, tau, weights, stage_times, variant, q1, m, q3, source, grid, n
         row_stage(weights[i], b, q1, m, q3, c_q1, c_m, c_q3, L1, R, friction, L3, tau, q1_tol, w_q1, w_m, w_q3)
         if source.shape[1] > 0:
             for j in range(q1.shape[1]):
-                if w_q1[b, j] < 0.0:
+                if drained(w_q1[b, j]):
                     return True
     return False
 

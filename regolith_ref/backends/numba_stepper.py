@@ -44,6 +44,7 @@ class NumbaStepper(Stepper):
         for _, variant, group in self.groups:
             self.variant_of[group] = variant
         self.weights_array = np.array(self.weights, float)
+        self.stage_times = np.array([stage_time(self.weights, i) for i in range(len(self.weights))])
         self.shedding = np.ascontiguousarray(grid.shedding[:, 0])
         self.entry_points = {}
         self.all_rows = np.arange(B, dtype=np.int64)
@@ -143,12 +144,11 @@ class NumbaStepper(Stepper):
         counts = np.zeros(2, np.int64)
         q3 = state.q3 if mixture else EMPTY
         source = EMPTY3 if self.source is None else np.zeros((self._source_terms_count, B, N))
-        stage_times = np.array([stage_time(self.weights, i) for i in range(len(self.weights))])
         numba_interval.running().append(self)
         try:
             code, taken = numba_interval.between_observations(
                 self.weights_array, self.variant_of, grid_arrays, numerics,
-                (self.cfl, t_end, next_time, max_steps, collapse_steps, positivity_bound(self.grid.dnu), stage_times),
+                (self.cfl, t_end, next_time, max_steps, collapse_steps, positivity_bound(self.grid.dnu), self.stage_times),
                 (state.q1, state.m, q3, state.t, active), counters, work["tend"], work["speed"],
                 (work["q1"], work["m"], work["q3"], work["stage_tend"]),
                 (work["prev_q1"], work["prev_m"], work["prev_q3"], work["prev_t"]), self.shedding, self.grid.nu,

@@ -172,7 +172,7 @@ class Stepper:
     def _refuse_drained(self, state, rows, q1, tau):
         """h ≥ 0 always: the scheme keeps q₁ ≥ 0 under its CFL bound, but a ``source`` can drain
         more than a cell holds. Refuse that step rather than clamp mass away unaccounted."""
-        drained = q1 < 0.0
+        drained = scheme.drained(q1)
         if drained.any():
             r, j = (int(i[0]) for i in np.nonzero(drained))
             b = np.arange(len(self.scenes))[rows][r]
