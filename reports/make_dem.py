@@ -759,9 +759,10 @@ def _full_crests(calibrated):
     tallest = {tuple(round(d / math.pi, 3) for d, _ in r["crests"]) for r in rows}
     offsets = [max(abs(d - t) for d, t in zip(*r["centroids"])) / math.pi for r in rows]
     theory = ", ".join(f"{t / math.pi:.3f}π" for _, t in rows[0]["crests"])
-    return (f"; at a = {FULL[0]:g} m it is not: the {len(rows)} draws put their tallest bins at "
+    same = len(tallest) == 1
+    return (f"; at a = {FULL[0]:g} m {'it is not' if same else 'too'}: the {len(rows)} draws put their tallest bins at "
             + " and ".join(", ".join(f"{x:.3f}π" for x in bins) for bins in sorted(tallest))
-            + f" against the theory's {theory} (a flat top's tallest bin {'the same on every draw' if len(tallest) == 1 else 'moving with the draw'}), "
+            + f" against the theory's {theory} ({'the same on every draw' if same else 'moving with the draw'}), "
             f"while their crests' mass centres lie within "
             f"{max(offsets):.3f}π of the theory's: the DE's top is flatter and its highest "
             "point sits elsewhere on it, the deposit is where the theory's is")

@@ -102,3 +102,19 @@ def test_a_resting_layer_is_at_rest_exactly_while_friction_holds_every_cell():
     (equality included); a drive of 1.01 f sets it moving, so the run is not at rest."""
     assert _at_rest(0.0) and _at_rest(0.5) and _at_rest(1.0)
     assert not _at_rest(1.01) and not _at_rest(-1.01)
+
+
+@pytest.mark.parametrize("backend", ["numpy", "numba"])
+def test_each_scene_of_a_batch_keeps_its_own_history_one_entry_per_step(backend):
+    """The history (the moving fraction after every step, kept in blocks per interval of steps):
+    in a batch whose scenes end at different times each scene has t = 0 and one entry per step it
+    took, in increasing t, ending at its t_final — nothing after it stopped — and the same arrays
+    as the scene run alone (a batch's columns are not mixed up)."""
+    pytest.importorskip(backend)
+    scenes = [FIG11A.replace(t_end=t_end, output_times=(0.7,), backend=backend) for t_end in (1.0, 3.0, 2.0)]
+    for scene, result in zip(scenes, solve(scenes)):
+        t, moving = result.history["history_t"], result.history["history_moving_fraction"]
+        assert len(t) == len(moving) == result.summary["steps"] + 1
+        assert t[0] == 0.0 and t[-1] == result.summary["t_final"] == scene.t_end and np.all(np.diff(t) > 0.0)
+        alone = solve(scene).history
+        assert np.array_equal(t, alone["history_t"]) and np.array_equal(moving, alone["history_moving_fraction"])
